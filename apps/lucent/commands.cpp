@@ -1,0 +1,375 @@
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "apps/lucent/cli.h"
+#include "core/error.h"
+#include "core/evaluator.h"
+#include "core/io/volumeio.h"
+#include "core/json.h"
+#include "core/networkxml.h"
+#include "core/properties.h"
+#include "core/strutil.h"
+
+namespace lucent::cli {
+
+namespace {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fixed(double v, int digits = 2) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+/// Applies "--set processor.property=value".
+void applySet(Network& net, const std::string& spec) {
+    auto eq = spec.find('=');
+    if (eq == std::string::npos)
+        throw UsageError("--set '" + spec + "': expected processor.property=value");
+    std::string path = spec.substr(0, eq);
+    Property* prop = nullptr;
+    try {
+        prop = &net.findProperty(path);
+    } catch (const Error& e) {
+        throw UsageError(std::string("--set: ") + e.what());
+    }
+    try {
+        prop->fromString(spec.substr(eq + 1));
+    } catch (const ValueError& e) {
+        throw UsageError(std::string("--set: ") + e.what() + " (allowed: " + prop->constraints() + ")");
+    }
+}
+
+/// Turns every camera about its center: linked cameras follow their partner, which leaves
+/// them equal, so each one turns once.
+void orbitCameras(Network& net, float degrees) {
+    std::vector<std::pair<CameraProperty*, Camera>> next;
+    for (auto& p : net.processors())
+        for (auto* prop : p->properties())
+            if (auto* cam = dynamic_cast<CameraProperty*>(prop)) {
+                Camera c = cam->get();
+                c.orbit(degrees);
+                next.emplace_back(cam, c);
+            }
+    for (auto& [cam, c] : next) cam->set(c);
+}
+
+const char* kRunHelp =
+    "usage: lucent run NETWORK [options]\n"
+    "\n"
+    "Evaluates NETWORK headless; every sink (ImageWriter, ...) that the network feeds runs.\n"
+    "\n"
+    "options:\n"
+    "  --set PROC.PROP=VALUE  set a property before running (repeatable)\n"
+    "  --output DIR           folder for writers' relative paths (created; default: .)\n"
+    "  --size WxH             image size (default: the network's, else 512x512)\n"
+    "  --gl osmesa|egl        headless GL backend (default: osmesa)\n"
+    "  --frames N             evaluate N times and report the median frame time (default 1)\n"
+    "  --orbit DEGREES        turn the cameras by this angle before each frame after the first\n"
+    "  --timing               print per-processor CPU and GPU times\n"
+    "  --json                 print one JSON object: outputs, processors (name, type, runs,\n"
+    "                         cpu_ms, gpu_ms, gpu_bytes), frame_ms_median, frames, errors\n"
+    "  --plugin-dir DIR       also load plugins from DIR (repeatable)\n";
+
+}  // namespace
+
+int runCommand(Args& args) {
+    std::string networkPath;
+    std::vector<std::string> sets;
+    std::filesystem::path outputDir;
+    std::optional<glm::ivec2> size;
+    GLBackend backend = GLBackend::OSMesa;
+    int frames = 1;
+    double orbit = 0.0;
+    bool timing = false, json = false;
+    std::vector<std::filesystem::path> pluginDirs;
+
+    while (!args.done()) {
+        if (args.flag("--help") || args.flag("-h")) {
+            std::cout << kRunHelp;
+            return 0;
+        } else if (args.flag("--set")) sets.push_back(args.value("--set"));
+        else if (args.flag("--output")) outputDir = args.value("--output");
+        else if (args.flag("--size")) size = parseSize(args.value("--size"));
+        else if (args.flag("--gl")) {
+            std::string v = args.value("--gl");
+            try {
+                backend = parseGLBackend(v);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("--gl: ") + e.what());
+            }
+        } else if (args.flag("--frames")) frames = parsePositiveInt(args.value("--frames"), "--frames", 100000);
+        else if (args.flag("--orbit")) orbit = parseNumber(args.value("--orbit"), "--orbit");
+        else if (args.flag("--timing")) timing = true;
+        else if (args.flag("--json")) json = true;
+        else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
+        else if (args.peek().rfind("-", 0) == 0 && args.peek() != "-") args.unknown();
+        else if (networkPath.empty()) networkPath = args.positional();
+        else args.unknown();
+    }
+    if (networkPath.empty()) throw UsageError("missing NETWORK");
+
+    Runtime rt;
+    rt.loadPlugins(pluginDirs);
+    auto net = loadNetwork(networkPath, rt.registry);
+    for (auto& s : sets) applySet(*net, s);
+    if (size) net->setImageSize(*size);
+    if (!outputDir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(outputDir, ec);
+        if (ec) throw Error("--output: cannot create folder '" + outputDir.string() + "': " + ec.message());
+        net->setOutputDirectory(std::filesystem::absolute(outputDir));
+    }
+    auto problems = net->validate();
+    if (!problems.empty()) {
+        for (auto& p : problems)
+            std::cerr << networkPath << ":" << (p.processor ? p.processor->sourceLine() : 0)
+                      << ": " << p.message << "\n";
+        return 1;
+    }
+
+    rt.startGL(backend);
+    Evaluator evaluator(*net, rt.gl.get(), rt.shaders.get());
+    if (evaluator.sinks().empty())
+        std::cerr << "lucent run: warning: the network has no sink; nothing will run\n";
+
+    struct Stats {
+        int runs = 0;
+        std::vector<double> cpu, gpu;
+        std::int64_t gpuBytes = 0;
+    };
+    std::map<Processor*, Stats> stats;
+    std::vector<double> frameMs;
+    std::vector<std::string> errors;
+    std::vector<std::string> outputs;
+    for (int f = 0; f < frames; ++f) {
+        if (f > 0 && orbit != 0.0) orbitCameras(*net, float(orbit));
+        EvaluationReport rep = evaluator.evaluate();
+        frameMs.push_back(rep.wallMs);
+        for (auto& e : rep.errors) {
+            if (std::find(errors.begin(), errors.end(), e) == errors.end()) errors.push_back(e);
+        }
+        for (auto& o : rep.outputs) {
+            std::string s = o.string();
+            if (std::find(outputs.begin(), outputs.end(), s) == outputs.end()) outputs.push_back(s);
+        }
+        for (auto& r : rep.runs) {
+            Stats& s = stats[r.processor];
+            s.gpuBytes = r.gpuBytes;
+            if (!r.ran) continue;
+            ++s.runs;
+            s.cpu.push_back(r.cpuMs);
+            s.gpu.push_back(r.gpuMs);
+        }
+    }
+
+    if (json) {
+        JsonWriter w;
+        w.beginObject();
+        w.key("network").value(std::filesystem::absolute(networkPath).string());
+        w.key("gl").value(std::string(glBackendName(backend)));
+        w.key("renderer").value(rt.gl->renderer());
+        w.key("size").beginArray().value(net->imageSize().x).value(net->imageSize().y).endArray();
+        w.key("frames").value(frames);
+        w.key("frame_ms_median").value(median(frameMs));
+        w.key("outputs").beginArray();
+        for (auto& o : outputs) w.value(o);
+        w.endArray();
+        w.key("processors").beginArray();
+        for (auto& p : net->processors()) {
+            Stats& s = stats[p.get()];
+            w.beginObject();
+            w.key("name").value(p->name());
+            w.key("type").value(p->info().type);
+            w.key("runs").value(s.runs);
+            w.key("cpu_ms").value(median(s.cpu));
+            w.key("gpu_ms").value(median(s.gpu));
+            w.key("gpu_bytes").value(static_cast<long long>(s.gpuBytes));
+            w.endObject();
+        }
+        w.endArray();
+        w.key("errors").beginArray();
+        for (auto& e : errors) w.value(e);
+        w.endArray();
+        w.endObject();
+        std::cout << w.str() << "\n";
+    } else {
+        for (auto& o : outputs) std::cout << "wrote " << o << "\n";
+        if (timing || frames > 1) {
+            std::printf("%-20s %-18s %5s %10s %10s\n", "processor", "type", "runs", "cpu_ms",
+                        "gpu_ms");
+            for (auto& p : net->processors()) {
+                Stats& s = stats[p.get()];
+                std::printf("%-20s %-18s %5d %10s %10s\n", p->name().c_str(),
+                            p->info().type.c_str(), s.runs, fixed(median(s.cpu)).c_str(),
+                            fixed(median(s.gpu)).c_str());
+            }
+            std::printf("frame median: %s ms over %d frame(s)\n", fixed(median(frameMs)).c_str(),
+                        frames);
+        }
+    }
+    for (auto& e : errors) std::cerr << "lucent run: error: " << e << "\n";
+    return errors.empty() ? 0 : 1;
+}
+
+int validateCommand(Args& args) {
+    std::string networkPath;
+    std::vector<std::filesystem::path> pluginDirs;
+    while (!args.done()) {
+        if (args.flag("--help") || args.flag("-h")) {
+            std::cout << "usage: lucent validate NETWORK [--plugin-dir DIR]...\n\n"
+                         "Checks a network file: XML, processor types, properties and their\n"
+                         "values, connections (types, cycles), links, required inports.\n"
+                         "Prints each problem as file:line: message. Exit 0 when valid, 1 if not.\n";
+            return 0;
+        } else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
+        else if (args.peek().rfind("-", 0) == 0) args.unknown();
+        else if (networkPath.empty()) networkPath = args.positional();
+        else args.unknown();
+    }
+    if (networkPath.empty()) throw UsageError("missing NETWORK");
+    Runtime rt;
+    rt.loadPlugins(pluginDirs);
+    std::vector<NetworkIssue> issues;
+    auto net = loadNetwork(networkPath, rt.registry, &issues);
+    if (net)
+        for (auto& p : net->validate())
+            issues.push_back({networkPath, p.processor ? p.processor->sourceLine() : 0, p.message});
+    for (auto& i : issues) std::cerr << i.str() << "\n";
+    if (issues.empty()) {
+        std::cout << networkPath << ": valid (" << net->processors().size() << " processors, "
+                  << net->connections().size() << " connections, " << net->links().size()
+                  << " links)\n";
+        return 0;
+    }
+    return 1;
+}
+
+int listCommand(Args& args) {
+    bool json = false;
+    std::vector<std::filesystem::path> pluginDirs;
+    while (!args.done()) {
+        if (args.flag("--help") || args.flag("-h")) {
+            std::cout << "usage: lucent list [--json] [--plugin-dir DIR]...\n\n"
+                         "Lists processor types (built-in and from plugins) with their ports and\n"
+                         "properties.\n";
+            return 0;
+        } else if (args.flag("--json")) json = true;
+        else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
+        else args.unknown();
+    }
+    Runtime rt;
+    rt.loadPlugins(pluginDirs);
+    JsonWriter w;
+    if (json) w.beginObject().key("processors").beginArray();
+    for (auto* f : rt.registry.entries()) {
+        auto p = f->create();
+        if (json) {
+            w.beginObject();
+            w.key("type").value(f->info.type);
+            w.key("category").value(f->info.category);
+            w.key("description").value(f->info.description);
+            w.key("origin").value(f->origin);
+            w.key("sink").value(p->isSink());
+            auto ports = [&](const char* k, auto& list) {
+                w.key(k).beginArray();
+                for (auto* port : list) {
+                    w.beginObject().key("name").value(port->name());
+                    w.key("type").value(port->dataTypeName());
+                    w.key("description").value(port->description());
+                    if constexpr (std::is_same_v<std::decay_t<decltype(*port)>, InportBase>)
+                        w.key("optional").value(port->isOptional());
+                    w.endObject();
+                }
+                w.endArray();
+            };
+            ports("inports", p->inports());
+            ports("outports", p->outports());
+            w.key("properties").beginArray();
+            for (auto* prop : p->properties()) {
+                w.beginObject();
+                w.key("id").value(prop->id());
+                w.key("type").value(prop->typeName());
+                w.key("default").value(prop->toString());
+                w.key("constraints").value(prop->constraints());
+                w.key("invalidates").value(invalidationLevelName(prop->invalidationLevel()));
+                w.key("description").value(prop->description());
+                w.endObject();
+            }
+            w.endArray();
+            w.endObject();
+        } else {
+            std::cout << f->info.type << "  [" << f->info.category << "]  " << f->info.description;
+            if (f->origin != "builtin") std::cout << "  (plugin: " << f->origin << ")";
+            std::cout << "\n";
+            for (auto* in : p->inports())
+                std::cout << "    in   " << in->name() << " : " << in->dataTypeName()
+                          << (in->isOptional() ? " (optional)" : "") << "\n";
+            for (auto* out : p->outports())
+                std::cout << "    out  " << out->name() << " : " << out->dataTypeName() << "\n";
+            for (auto* prop : p->properties())
+                std::cout << "    prop " << prop->id() << " : " << prop->constraints() << " = "
+                          << prop->toString() << "\n";
+        }
+    }
+    if (json) {
+        w.endArray();
+        w.key("plugin_errors").beginArray();
+        for (auto& e : rt.pluginErrors) w.value(e);
+        w.endArray().endObject();
+        std::cout << w.str() << "\n";
+    }
+    return 0;
+}
+
+int infoCommand(Args& args) {
+    std::string path;
+    bool json = false;
+    while (!args.done()) {
+        if (args.flag("--help") || args.flag("-h")) {
+            std::cout << "usage: lucent info VOLUME [--json]\n\n"
+                         "Prints dimensions, voxel type, spacing, value range and memory size of a\n"
+                         "volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd).\n";
+            return 0;
+        } else if (args.flag("--json")) json = true;
+        else if (args.peek().rfind("-", 0) == 0) args.unknown();
+        else if (path.empty()) path = args.positional();
+        else args.unknown();
+    }
+    if (path.empty()) throw UsageError("missing VOLUME");
+    auto v = readVolume(path);
+    auto r = v->valueRange();
+    if (json) {
+        JsonWriter w;
+        w.beginObject();
+        w.key("file").value(path);
+        w.key("dims").beginArray().value(v->dims().x).value(v->dims().y).value(v->dims().z).endArray();
+        w.key("type").value(voxelTypeName(v->type()));
+        w.key("spacing").beginArray().value(double(v->spacing().x)).value(double(v->spacing().y))
+            .value(double(v->spacing().z)).endArray();
+        w.key("min").value(r.x).key("max").value(r.y);
+        w.key("non_finite").value(static_cast<long long>(v->nonFiniteCount()));
+        w.key("bytes").value(static_cast<long long>(v->byteSize()));
+        w.endObject();
+        std::cout << w.str() << "\n";
+        return 0;
+    }
+    std::cout << "file:     " << path << "\n"
+              << "dims:     " << v->dims().x << " x " << v->dims().y << " x " << v->dims().z << "\n"
+              << "type:     " << voxelTypeName(v->type()) << "\n"
+              << "spacing:  " << formatVec(v->spacing()) << "\n"
+              << "range:    " << formatDouble(r.x) << " .. " << formatDouble(r.y) << "\n";
+    if (v->nonFiniteCount()) std::cout << "non-finite voxels: " << v->nonFiniteCount() << "\n";
+    std::cout << "memory:   " << v->byteSize() << " bytes (" << fixed(v->byteSize() / 1048576.0)
+              << " MiB)\n";
+    return 0;
+}
+
+}  // namespace lucent::cli

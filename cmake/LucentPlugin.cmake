@@ -1,0 +1,21 @@
+# lucent_add_plugin(NAME SOURCES ... [SHADER_DIR dir])
+# Builds a Lucent plugin: a MODULE library named lucent-NAME.so in the plugin folder, linked
+# against lucent_core; SHADER_DIR is made known to the plugin as LUCENT_PLUGIN_SHADER_DIR.
+function(lucent_add_plugin name)
+  cmake_parse_arguments(ARG "" "SHADER_DIR;OUTPUT_DIR" "SOURCES" ${ARGN})
+  add_library(${name} MODULE ${ARG_SOURCES})
+  if(TARGET lucent_core)
+    target_link_libraries(${name} PRIVATE lucent_core)
+  else()
+    target_link_libraries(${name} PRIVATE Lucent::core)
+  endif()
+  if(NOT ARG_OUTPUT_DIR)
+    set(ARG_OUTPUT_DIR ${LUCENT_PLUGIN_OUTPUT_DIR})
+  endif()
+  set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME "lucent-${name}"
+    LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIR})
+  if(ARG_SHADER_DIR)
+    get_filename_component(_dir "${ARG_SHADER_DIR}" ABSOLUTE)
+    target_compile_definitions(${name} PRIVATE LUCENT_PLUGIN_SHADER_DIR="${_dir}")
+  endif()
+endfunction()

@@ -1,0 +1,26 @@
+# lucent_core: the framework. It knows no processor.
+file(GLOB LUCENT_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+
+add_library(lucent_core SHARED ${LUCENT_CORE_SOURCES})
+add_library(Lucent::core ALIAS lucent_core)
+target_include_directories(lucent_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lucent>)
+target_compile_definitions(lucent_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
+  PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+          LUCENT_BUILD_PLUGIN_DIR="${LUCENT_PLUGIN_OUTPUT_DIR}"
+          LUCENT_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
+# Link order matters: libOSMesa before GLEW and libGL, or libGL's gl* symbols hide OSMesa's
+# (see shared/STACK.md).
+target_link_libraries(lucent_core
+  PUBLIC glm::glm PkgConfig::OSMESA GLEW::GLEW OpenGL::EGL OpenGL::GL
+  PRIVATE tinyxml2::tinyxml2 lucent_nifti ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+set_target_properties(lucent_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# lucent_imageio: PNG/EXR/TIFF through OpenImageIO, kept apart so that only what writes or
+# reads images pays OIIO's start-up cost (about 270 shared libraries).
+add_library(lucent_imageio SHARED image/imageio.cpp)
+target_link_libraries(lucent_imageio PUBLIC lucent_core PRIVATE PkgConfig::OIIO)

@@ -1,0 +1,232 @@
+#include "core/evaluator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <set>
+
+#include <GL/glew.h>
+
+#include "core/error.h"
+#include "core/gl/glcontext.h"
+#include "core/gl/gltexture.h"
+
+namespace lucent {
+
+const ProcessorRun* EvaluationReport::find(const std::string& name) const {
+    for (auto& r : runs)
+        if (r.processor && r.processor->name() == name) return &r;
+    return nullptr;
+}
+
+std::vector<std::string> EvaluationReport::ranNames() const {
+    std::vector<std::string> out;
+    for (auto& r : runs)
+        if (r.ran) out.push_back(r.processor->name());
+    return out;
+}
+
+Evaluator::Evaluator(Network& network, GLContext* gl, ShaderManager* shaders)
+    : network_(network), gl_(gl), shaders_(shaders), gpuTiming_(gl != nullptr) {
+    network_.addObserver(this);
+}
+
+Evaluator::~Evaluator() {
+    network_.removeObserver(this);
+    for (auto& p : network_.processors()) {
+        if (p->isInitialized()) {
+            try {
+                p->deinitialize();
+            } catch (...) {
+                // Destruction must not throw; the resources are released by RAII regardless.
+            }
+            p->setInitialized(false);
+        }
+    }
+    if (query_ && gl_) glDeleteQueries(1, &query_);
+}
+
+void Evaluator::processorRemoving(Processor& p) {
+    if (p.isInitialized()) {
+        try {
+            p.deinitialize();
+        } catch (...) {
+        }
+        p.setInitialized(false);
+    }
+    std::erase_if(gpuBytes_, [&](const Held& h) { return h.p == &p; });
+}
+
+std::vector<Processor*> Evaluator::sinks() const {
+    std::vector<Processor*> out;
+    for (auto& p : network_.processors())
+        if (p->isSink()) out.push_back(p.get());
+    return out;
+}
+
+std::vector<Processor*> Evaluator::schedule(const std::vector<Processor*>& targets) const {
+    // Depth-first post-order from the targets over inport connections: sources come first.
+    std::vector<Processor*> order;
+    std::set<Processor*> done, active;
+    std::function<void(Processor*)> visit = [&](Processor* p) {
+        if (done.count(p)) return;
+        if (active.count(p)) throw Error("the network has a cycle through " + p->label());
+        active.insert(p);
+        for (auto* in : p->inports())
+            if (in->connectedOutport()) visit(in->connectedOutport()->processor());
+        active.erase(p);
+        done.insert(p);
+        order.push_back(p);
+    };
+    for (auto* t : targets) visit(t);
+    return order;
+}
+
+EvaluationReport Evaluator::evaluate() { return evaluate(sinks()); }
+
+EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
+    using clock = std::chrono::steady_clock;
+    auto t0 = clock::now();
+    EvaluationReport report;
+    report.evaluation = ++evaluations_;
+
+    std::vector<Processor*> order;
+    try {
+        order = schedule(targets);
+    } catch (const Error& e) {
+        report.errors.push_back(e.what());
+        return report;
+    }
+    std::map<Processor*, std::string> failedUpstream;
+
+    if (gl_ && gpuTiming_ && !query_) glGenQueries(1, &query_);
+
+    std::map<Processor*, ProcessorRun> runs;
+    for (Processor* p : order) {
+        ProcessorRun run;
+        run.processor = p;
+        run.scheduled = true;
+
+        std::string upstreamFailure;
+        for (auto* in : p->inports()) {
+            if (!in->connectedOutport()) continue;
+            auto it = failedUpstream.find(in->connectedOutport()->processor());
+            if (it != failedUpstream.end()) upstreamFailure = it->second;
+        }
+        if (!upstreamFailure.empty()) {
+            run.note = "upstream failed: " + upstreamFailure;
+            failedUpstream[p] = upstreamFailure;
+            runs[p] = run;
+            continue;
+        }
+
+        bool inputsChanged = false;
+        for (auto* in : p->inports())
+            if (in->hasChanged()) inputsChanged = true;
+        if (p->isValid() && !inputsChanged) {
+            run.note = "valid";
+            runs[p] = run;
+            continue;
+        }
+        if (!p->isReady()) {
+            run.note = "inputs not ready";
+            for (auto* out : p->outports()) out->clearData();
+            runs[p] = run;
+            continue;
+        }
+
+        ProcessContext ctx;
+        ctx.gl = gl_;
+        ctx.shaders = shaders_;
+        ctx.imageSize = network_.imageSize();
+        ctx.level = maxLevel(p->invalidationLevel(), InvalidationLevel::InvalidResult);
+        ctx.evaluation = report.evaluation;
+        if (gl_) {
+            gl_->setActiveLabel(p->label());
+            gl_->checkErrors();  // errors left by others must not be blamed on p
+        }
+
+        const char* phase = "initialize";
+        std::int64_t bytesBefore = gpuBytesAllocated();
+        try {
+            if (!p->isInitialized()) {
+                p->initialize(ctx);
+                p->setInitialized(true);
+            }
+            phase = "process";
+            auto start = clock::now();
+            if (query_) glBeginQuery(GL_TIME_ELAPSED, query_);
+            p->process(ctx);
+            if (query_) {
+                glEndQuery(GL_TIME_ELAPSED);
+                GLuint64 ns = 0;
+                glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
+                run.gpuMs = double(ns) * 1e-6;
+            }
+            if (gl_) glFinish();
+            run.cpuMs = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+            if (gl_) {
+                std::string err = gl_->checkErrors();
+                std::string dbg = gl_->takeDebugMessages();
+                if (!err.empty()) report.errors.push_back(p->label() + ": " + err);
+                if (!dbg.empty()) report.errors.push_back(p->label() + ": GL debug: " + dbg);
+            }
+            run.ran = true;
+            p->setValid();
+            for (auto* in : p->inports()) in->markConsumed();
+            if (ctx.outputsChanged)
+                for (auto* out : p->outports()) out->bumpGeneration();
+            report.outputs.insert(report.outputs.end(), ctx.writtenFiles.begin(),
+                                  ctx.writtenFiles.end());
+        } catch (const std::exception& e) {
+            if (query_) {
+                GLint active = 0;
+                glGetQueryiv(GL_TIME_ELAPSED, GL_CURRENT_QUERY, &active);
+                if (active) glEndQuery(GL_TIME_ELAPSED);
+            }
+            run.failed = true;
+            run.note = std::string("failed in ") + phase + ": " + e.what();
+            report.errors.push_back(p->label() + " failed in " + phase + ": " + e.what());
+            failedUpstream[p] = p->name();
+            for (auto* out : p->outports()) out->clearData();
+            if (gl_) {
+                gl_->checkErrors();
+                gl_->takeDebugMessages();
+            }
+        }
+        if (gl_) gl_->setActiveLabel({});
+
+        std::int64_t delta = gpuBytesAllocated() - bytesBefore;
+        auto held = std::find_if(gpuBytes_.begin(), gpuBytes_.end(),
+                                 [&](const Held& h) { return h.p == p; });
+        if (held == gpuBytes_.end()) gpuBytes_.push_back({p, delta});
+        else held->bytes += delta;
+        runs[p] = run;
+    }
+
+    for (auto& up : network_.processors()) {
+        Processor* p = up.get();
+        auto it = runs.find(p);
+        ProcessorRun run;
+        if (it != runs.end()) run = it->second;
+        else {
+            run.processor = p;
+            run.note = "pruned";
+        }
+        for (auto& h : gpuBytes_)
+            if (h.p == p) run.gpuBytes = std::max<std::int64_t>(0, h.bytes);
+        report.runs.push_back(run);
+    }
+    // Present scheduled processors in execution order, then the pruned ones.
+    std::stable_sort(report.runs.begin(), report.runs.end(),
+                     [&](const ProcessorRun& a, const ProcessorRun& b) {
+                         auto ia = std::find(order.begin(), order.end(), a.processor);
+                         auto ib = std::find(order.begin(), order.end(), b.processor);
+                         return ia < ib;
+                     });
+    report.wallMs = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    return report;
+}
+
+}  // namespace lucent

@@ -1,0 +1,51 @@
+#pragma once
+// One headless OpenGL 4.5 core context behind a small interface, with two backends:
+// OSMesa (default) and EGL surfaceless. After create() the context is current and GLEW is
+// initialized, so any GL call works.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace lucent {
+
+class GLError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class GLBackend { OSMesa, EGL };
+
+/// "osmesa" / "egl"; parse throws std::invalid_argument naming the allowed values.
+const char* glBackendName(GLBackend b);
+GLBackend parseGLBackend(const std::string& s);
+
+class GLContext {
+public:
+    virtual ~GLContext() = default;
+    /// Creates a 4.5 core context, makes it current, initializes GLEW, installs the
+    /// KHR_debug callback. Throws GLError with the reason when any step fails.
+    static std::unique_ptr<GLContext> create(GLBackend backend = GLBackend::OSMesa);
+
+    virtual GLBackend backend() const = 0;
+    virtual void makeCurrent() = 0;
+    std::string version() const;   // GL_VERSION
+    std::string renderer() const;  // GL_RENDERER
+
+    /// Label used for KHR_debug messages and glGetError reports, normally the processor
+    /// being run ("Raycaster 'rc'"). The evaluator sets it around each processor.
+    void setActiveLabel(std::string label) { label_ = std::move(label); }
+    const std::string& activeLabel() const { return label_; }
+
+    /// Drains glGetError and returns "" or a message naming the label and the errors.
+    std::string checkErrors();
+    /// KHR_debug messages of severity medium/high received since the last call, each
+    /// prefixed with the active label at the time; clears the list.
+    std::string takeDebugMessages();
+    void appendDebugMessage(const std::string& m);
+
+private:
+    std::string label_;
+    std::string debugMessages_;
+};
+
+}  // namespace lucent

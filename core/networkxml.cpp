@@ -1,0 +1,253 @@
+#include "core/networkxml.h"
+
+#include <tinyxml2.h>
+
+#include <sstream>
+
+#include "core/fileutil.h"
+#include "core/strutil.h"
+
+namespace lucent {
+
+std::string NetworkIssue::str() const {
+    return file + ":" + std::to_string(line) + ": " + message;
+}
+
+namespace {
+std::string joinIssues(const std::vector<NetworkIssue>& issues) {
+    std::string s;
+    for (std::size_t i = 0; i < issues.size(); ++i) {
+        if (i) s += "\n";
+        s += issues[i].str();
+    }
+    return s;
+}
+
+class Parser {
+public:
+    Parser(const std::string& file, const ProcessorRegistry& reg) : file_(file), registry_(reg) {}
+
+    void issue(int line, std::string msg) { issues_.push_back({file_, line, std::move(msg)}); }
+
+    const char* required(const tinyxml2::XMLElement* e, const char* attr) {
+        const char* v = e->Attribute(attr);
+        if (!v) issue(e->GetLineNum(), std::string("<") + e->Name() + "> lacks attribute '" + attr + "'");
+        return v;
+    }
+
+    std::unique_ptr<Network> parse(const std::string& xml) {
+        tinyxml2::XMLDocument doc;
+        if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+            issue(doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorStr());
+            return nullptr;
+        }
+        const tinyxml2::XMLElement* root = doc.RootElement();
+        if (!root || std::string(root->Name()) != "LucentNetwork") {
+            issue(root ? root->GetLineNum() : 1,
+                  std::string("root element must be <LucentNetwork>, found <") +
+                      (root ? root->Name() : "") + ">");
+            return nullptr;
+        }
+        int version = 0;
+        if (root->QueryIntAttribute("version", &version) != tinyxml2::XML_SUCCESS) {
+            issue(root->GetLineNum(), "<LucentNetwork> lacks an integer 'version' attribute");
+            return nullptr;
+        }
+        if (version < 1 || version > kNetworkFormatVersion) {
+            issue(root->GetLineNum(), "network format version " + std::to_string(version) +
+                                          " is not supported (this Lucent reads 1.." +
+                                          std::to_string(kNetworkFormatVersion) + ")");
+            return nullptr;
+        }
+
+        auto net = std::make_unique<Network>();
+        net->setFilePath(file_);
+        for (auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+            std::string name = e->Name();
+            if (name == "Settings") settings(*net, e);
+            else if (name == "Processor") processor(*net, e);
+            else if (name == "Connection") connection(*net, e);
+            else if (name == "Link") link(*net, e);
+            else issue(e->GetLineNum(), "unknown element <" + name + "> (allowed: Settings, "
+                                        "Processor, Connection, Link)");
+        }
+        return net;
+    }
+
+    std::vector<NetworkIssue> issues_;
+
+private:
+    void settings(Network& net, const tinyxml2::XMLElement* e) {
+        for (auto* a = e->FirstAttribute(); a; a = a->Next()) {
+            std::string n = a->Name();
+            if (n == "imageSize") {
+                try {
+                    auto v = parseFloats(a->Value(), 2, "setting 'imageSize'");
+                    net.setImageSize({int(v[0]), int(v[1])});
+                } catch (const Error& err) {
+                    issue(e->GetLineNum(), err.what());
+                }
+            } else {
+                issue(e->GetLineNum(), "unknown setting '" + n + "' (allowed: imageSize)");
+            }
+        }
+    }
+
+    void processor(Network& net, const tinyxml2::XMLElement* e) {
+        const char* type = required(e, "type");
+        const char* name = required(e, "name");
+        if (!type || !name) return;
+        Processor* p = nullptr;
+        try {
+            p = &net.addProcessor(registry_.create(type), name);
+            p->setSourceLine(e->GetLineNum());
+        } catch (const Error& err) {
+            issue(e->GetLineNum(), err.what());
+            return;
+        }
+        for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+            std::string cn = c->Name();
+            if (cn == "Property") {
+                const char* id = required(c, "id");
+                const char* value = required(c, "value");
+                if (!id || !value) continue;
+                Property* prop = p->property(id);
+                if (!prop) {
+                    std::vector<std::string> ids;
+                    for (auto* q : p->properties()) ids.push_back(q->id());
+                    issue(c->GetLineNum(), p->label() + " has no property '" + id +
+                                               "' (properties: " + join(ids, ", ") + ")");
+                    continue;
+                }
+                try {
+                    prop->fromString(value);
+                } catch (const Error& err) {
+                    issue(c->GetLineNum(), err.what());
+                }
+            } else if (cn == "MetaData") {
+                for (auto* a = c->FirstAttribute(); a; a = a->Next())
+                    p->metaData().emplace_back(a->Name(), a->Value());
+            } else {
+                issue(c->GetLineNum(), "unknown element <" + cn + "> in <Processor> (allowed: "
+                                       "Property, MetaData)");
+            }
+        }
+    }
+
+    void connection(Network& net, const tinyxml2::XMLElement* e) {
+        const char* from = required(e, "from");
+        const char* to = required(e, "to");
+        if (!from || !to) return;
+        try {
+            Port& a = net.findPort(from);
+            Port& b = net.findPort(to);
+            auto* out = dynamic_cast<OutportBase*>(&a);
+            auto* in = dynamic_cast<InportBase*>(&b);
+            if (!out) throw Error(std::string("'") + from + "' is not an outport");
+            if (!in) throw Error(std::string("'") + to + "' is not an inport");
+            net.connect(*out, *in);
+        } catch (const Error& err) {
+            issue(e->GetLineNum(), err.what());
+        }
+    }
+
+    void link(Network& net, const tinyxml2::XMLElement* e) {
+        const char* a = required(e, "a");
+        const char* b = required(e, "b");
+        if (!a || !b) return;
+        try {
+            net.link(net.findProperty(a), net.findProperty(b));
+        } catch (const Error& err) {
+            issue(e->GetLineNum(), err.what());
+        }
+    }
+
+    std::string file_;
+    const ProcessorRegistry& registry_;
+};
+}  // namespace
+
+NetworkLoadError::NetworkLoadError(std::vector<NetworkIssue> issues)
+    : Error(joinIssues(issues)), issues_(std::move(issues)) {}
+
+std::unique_ptr<Network> parseNetwork(const std::string& xml, const std::string& fileName,
+                                      const ProcessorRegistry& registry,
+                                      std::vector<NetworkIssue>* issues) {
+    Parser parser(fileName, registry);
+    auto net = parser.parse(xml);
+    if (issues) {
+        issues->insert(issues->end(), parser.issues_.begin(), parser.issues_.end());
+        return net;
+    }
+    if (!parser.issues_.empty()) throw NetworkLoadError(parser.issues_);
+    return net;
+}
+
+std::unique_ptr<Network> loadNetwork(const std::filesystem::path& file,
+                                     const ProcessorRegistry& registry,
+                                     std::vector<NetworkIssue>* issues) {
+    std::string xml;
+    try {
+        xml = readFile(file);
+    } catch (const Error&) {
+        std::vector<NetworkIssue> v{{file.string(), 0, "cannot open network file"}};
+        if (issues) {
+            issues->insert(issues->end(), v.begin(), v.end());
+            return nullptr;
+        }
+        throw NetworkLoadError(v);
+    }
+    auto net = parseNetwork(xml, file.string(), registry, issues);
+    if (net) net->setFilePath(std::filesystem::absolute(file));
+    return net;
+}
+
+std::string serializeNetwork(const Network& net) {
+    tinyxml2::XMLDocument doc;
+    doc.InsertEndChild(doc.NewDeclaration("xml version=\"1.0\" encoding=\"UTF-8\""));
+    auto* root = doc.NewElement("LucentNetwork");
+    root->SetAttribute("version", kNetworkFormatVersion);
+    doc.InsertEndChild(root);
+    auto* settings = doc.NewElement("Settings");
+    settings->SetAttribute("imageSize", (std::to_string(net.imageSize().x) + " " +
+                                         std::to_string(net.imageSize().y)).c_str());
+    root->InsertEndChild(settings);
+    for (auto& p : net.processors()) {
+        auto* pe = doc.NewElement("Processor");
+        pe->SetAttribute("type", p->info().type.c_str());
+        pe->SetAttribute("name", p->name().c_str());
+        for (auto* prop : p->properties()) {
+            auto* e = doc.NewElement("Property");
+            e->SetAttribute("id", prop->id().c_str());
+            e->SetAttribute("value", prop->toString().c_str());
+            pe->InsertEndChild(e);
+        }
+        if (!p->metaData().empty()) {
+            auto* m = doc.NewElement("MetaData");
+            for (auto& [k, v] : p->metaData()) m->SetAttribute(k.c_str(), v.c_str());
+            pe->InsertEndChild(m);
+        }
+        root->InsertEndChild(pe);
+    }
+    for (auto& c : net.connections()) {
+        auto* e = doc.NewElement("Connection");
+        e->SetAttribute("from", c.from->path().c_str());
+        e->SetAttribute("to", c.to->path().c_str());
+        root->InsertEndChild(e);
+    }
+    for (auto& l : net.links()) {
+        auto* e = doc.NewElement("Link");
+        e->SetAttribute("a", l.a->path().c_str());
+        e->SetAttribute("b", l.b->path().c_str());
+        root->InsertEndChild(e);
+    }
+    tinyxml2::XMLPrinter printer;
+    doc.Print(&printer);
+    return std::string(printer.CStr(), printer.CStrSize() > 0 ? printer.CStrSize() - 1 : 0);
+}
+
+void saveNetwork(const Network& net, const std::filesystem::path& file) {
+    writeFileAtomic(file, serializeNetwork(net));
+}
+
+}  // namespace lucent

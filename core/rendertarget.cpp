@@ -1,0 +1,56 @@
+#include "core/rendertarget.h"
+
+#include "core/error.h"
+#include "core/image/image.h"
+
+namespace lucent {
+
+RenderTarget::RenderTarget(glm::ivec2 size, GLenum colorFormat, int colorCount)
+    : size_(size), colorFormat_(colorFormat), colors_(static_cast<std::size_t>(colorCount)) {
+    if (colorCount < 1 || colorCount > 8) throw Error("a render target has 1 to 8 color attachments");
+    allocate();
+}
+
+void RenderTarget::allocate() {
+    if (size_.x < 1 || size_.y < 1) throw Error("render target size must be positive");
+    for (std::size_t i = 0; i < colors_.size(); ++i) {
+        colors_[i] = std::make_unique<Texture2D>(size_, colorFormat_);
+        fbo_.attachColor(static_cast<int>(i), *colors_[i]);
+    }
+    depth_ = std::make_unique<Texture2D>(size_, GL_DEPTH_COMPONENT32F);
+    fbo_.attachDepth(*depth_);
+    fbo_.setDrawBuffers(static_cast<int>(colors_.size()));
+    fbo_.checkComplete();
+}
+
+bool RenderTarget::resize(glm::ivec2 size) {
+    if (size == size_) return false;
+    size_ = size;
+    allocate();
+    return true;
+}
+
+void RenderTarget::activate() const { fbo_.bind(size_); }
+
+void RenderTarget::deactivate() { Framebuffer::unbind(); }
+
+void RenderTarget::clear(const glm::vec4& c) const {
+    for (std::size_t i = 0; i < colors_.size(); ++i)
+        glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, static_cast<GLint>(i), &c[0]);
+    float one = 1.0f;
+    glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
+}
+
+Image RenderTarget::readImage(int i) const {
+    std::vector<float> raw = color(i).readFloats(4);
+    Image img(size_.x, size_.y, 4);
+    // GL stores the bottom row first.
+    for (int y = 0; y < size_.y; ++y) {
+        const float* src = raw.data() + std::size_t(size_.y - 1 - y) * size_.x * 4;
+        std::copy(src, src + std::size_t(size_.x) * 4,
+                  img.pixels.begin() + std::ptrdiff_t(std::size_t(y) * size_.x * 4));
+    }
+    return img;
+}
+
+}  // namespace lucent

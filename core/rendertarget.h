@@ -1,0 +1,47 @@
+#pragma once
+// An image on the GPU: float color (RGBA32F by default) plus a depth texture, in one FBO.
+#include <memory>
+#include <vector>
+
+#include <GL/glew.h>
+#include <glm/glm.hpp>
+
+#include "core/gl/glframebuffer.h"
+#include "core/gl/gltexture.h"
+
+namespace lucent {
+
+struct Image;
+
+class RenderTarget {
+public:
+    explicit RenderTarget(glm::ivec2 size, GLenum colorFormat = GL_RGBA32F, int colorCount = 1);
+
+    glm::ivec2 size() const { return size_; }
+    int colorCount() const { return static_cast<int>(colors_.size()); }
+    GLenum colorFormat() const { return colorFormat_; }
+    const Texture2D& color(int i = 0) const { return *colors_.at(i); }
+    const Texture2D& depth() const { return *depth_; }
+    const Framebuffer& framebuffer() const { return fbo_; }
+
+    /// Reallocates when the size differs; returns true if it did.
+    bool resize(glm::ivec2 size);
+    /// Binds the FBO and sets the viewport.
+    void activate() const;
+    static void deactivate();
+    /// Clears color attachments to `c` and depth to 1.
+    void clear(const glm::vec4& c = glm::vec4(0.0f)) const;
+
+    /// Color attachment i as an image with the top row first.
+    Image readImage(int i = 0) const;
+
+private:
+    void allocate();
+    glm::ivec2 size_;
+    GLenum colorFormat_;
+    std::vector<std::unique_ptr<Texture2D>> colors_;
+    std::unique_ptr<Texture2D> depth_;
+    Framebuffer fbo_;
+};
+
+}  // namespace lucent

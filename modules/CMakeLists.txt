@@ -1,0 +1,2 @@
+# Plugins: each subfolder builds one shared library loaded at run time.
+add_subdirectory(imageinvert)

@@ -1,0 +1,20 @@
+#include "processors/builtin.h"
+
+#include "core/registry.h"
+#include "processors/entryexitpoints.h"
+#include "processors/imagewriter.h"
+#include "processors/raycaster.h"
+#include "processors/transferfunctionsource.h"
+#include "processors/volumesource.h"
+
+namespace lucent {
+
+void registerBuiltinProcessors(ProcessorRegistry& r) {
+    r.add<VolumeSource>();
+    r.add<TransferFunctionSource>();
+    r.add<EntryExitPoints>();
+    r.add<Raycaster>();
+    r.add<ImageWriter>();
+}
+
+}  // namespace lucent

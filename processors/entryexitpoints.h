@@ -1,0 +1,43 @@
+#pragma once
+#include <memory>
+
+#include "core/datatypes.h"
+#include "core/gl/glbuffer.h"
+#include "core/processor.h"
+#include "core/properties.h"
+
+namespace lucent {
+
+class Program;
+
+/// Renders the volume's bounding box as seen by the camera: entry (front faces) and exit
+/// (back faces) texture coordinates in float render targets, alpha 1 where a ray exists.
+/// Where the near plane cuts the box (camera inside the volume), entry points lie on the near
+/// plane, so rays start at the camera.
+/// Inport   volume: the volume whose box is the proxy geometry.
+/// Outports entry, exit: RGBA32F, rgb = texture coordinate, a = 1 on valid rays.
+/// Properties:
+///   camera  the view (link it with the raycaster's camera).
+class EntryExitPoints : public Processor {
+    LUCENT_PROCESSOR(EntryExitPoints, "EntryExitPoints", "Rendering",
+                     "Ray entry and exit points of the volume's box, near-plane clipped")
+public:
+    EntryExitPoints();
+    void initialize(ProcessContext& ctx) override;
+    void process(ProcessContext& ctx) override;
+
+    Inport<Volume> volume{"volume", "volume whose bounding box is rendered"};
+    Outport<RenderTarget> entry{"entry", "entry points (texture coordinates)"};
+    Outport<RenderTarget> exit{"exit", "exit points (texture coordinates)"};
+    CameraProperty camera;
+
+private:
+    std::unique_ptr<VertexArray> cube_;
+    std::unique_ptr<Buffer> vertices_;
+    std::unique_ptr<Buffer> indices_;
+    std::unique_ptr<VertexArray> empty_;
+    std::shared_ptr<RenderTarget> entryTarget_;
+    std::shared_ptr<RenderTarget> exitTarget_;
+};
+
+}  // namespace lucent

@@ -1,0 +1,22 @@
+// Front-to-back compositing shared by every raycaster.
+#pragma once
+
+// Opacity correction for a step of `stepVoxels` voxel lengths, the transfer function's
+// opacities being defined per one-voxel step: a' = 1 - (1 - a)^(step / 1).
+vec4 correctOpacity(vec4 c, float stepVoxels) {
+    c.a = 1.0 - pow(1.0 - clamp(c.a, 0.0, 1.0), stepVoxels);
+    return c;
+}
+
+// acc is premultiplied: C += (1 - A) a c, A += (1 - A) a.
+void compositeFrontToBack(inout vec4 acc, vec4 s) {
+    float w = (1.0 - acc.a) * s.a;
+    acc.rgb += w * s.rgb;
+    acc.a += w;
+}
+
+// Places the premultiplied result over the background color (not premultiplied).
+vec4 overBackground(vec4 acc, vec4 background) {
+    float rest = (1.0 - acc.a) * background.a;
+    return vec4(acc.rgb + rest * background.rgb, acc.a + rest);
+}

@@ -1,0 +1,2 @@
+#include "sub/b.glsl"
+float fromA() { return 0.5; }

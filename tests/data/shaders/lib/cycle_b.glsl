@@ -1,0 +1,2 @@
+// Back to a: a cycle.
+#include "cycle_a.glsl"

@@ -1,0 +1,2 @@
+#include "common.glsl"
+float fromB() { return commonValue() * 3.0; }

@@ -1,0 +1,1 @@
+float orderValue() { return 1.0; }

@@ -1,0 +1,1 @@
+float orderValue() { return 2.0; }

@@ -1,0 +1,5 @@
+#version 450 core
+#include "lib/value.glsl"
+#include "lib/broken.glsl"
+layout(location = 0) out vec4 fragColor;
+void main() { fragColor = vec4(broken(), 0.0, 0.0, 1.0); }
