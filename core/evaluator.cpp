@@ -100,7 +100,15 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
     }
     std::map<Processor*, std::string> failedUpstream;
 
-    if (gl_ && gpuTiming_ && !query_) glGenQueries(1, &query_);
+    if (gl_ && gpuTiming_ && !query_) {
+        glGenQueries(1, &query_);
+        // llvmpipe returns a garbage duration for the very first timer query of a context:
+        // spend it on an empty one.
+        GLuint64 ns = 0;
+        glBeginQuery(GL_TIME_ELAPSED, query_);
+        glEndQuery(GL_TIME_ELAPSED);
+        glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
+    }
 
     std::map<Processor*, ProcessorRun> runs;
     for (Processor* p : order) {
