@@ -64,13 +64,16 @@ PluginRecord PluginManager::load(const std::filesystem::path& file) {
         dlclose(handle);
         return refuse("entry point returned no descriptor");
     }
-    if (d->abiVersion != LUCENT_PLUGIN_ABI_VERSION) {
+    // Copy what the messages need: after dlclose the descriptor is gone.
+    const std::uint32_t abi = d->abiVersion;
+    if (abi != LUCENT_PLUGIN_ABI_VERSION) {
         dlclose(handle);
-        return refuse("built for plugin ABI version " + std::to_string(d->abiVersion) +
+        return refuse("built for plugin ABI version " + std::to_string(abi) +
                       ", but this Lucent has ABI version " +
                       std::to_string(LUCENT_PLUGIN_ABI_VERSION) + "; rebuild the plugin");
     }
-    std::string tag = d->abiTag ? d->abiTag : "";
+    // Only a matching ABI version guarantees the rest of the layout.
+    const std::string tag = d->abiTag ? d->abiTag : "";
     if (tag != LUCENT_ABI_TAG) {
         dlclose(handle);
         return refuse("built with ABI tag '" + tag + "', but this Lucent has '" +
