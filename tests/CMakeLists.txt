@@ -14,3 +14,18 @@ target_compile_definitions(lucent_unit_tests PRIVATE
 add_dependencies(lucent_unit_tests imageinvert test_badabi test_badtag test_throwing
   test_duplicate test_nosymbol)
 gtest_discover_tests(lucent_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+if(LUCENT_BUILD_EDITOR)
+  add_subdirectory(editor)
+endif()
+
+# End-to-end tests: the lucent tool on every network in networks/, and in-process renders
+# with the built-in processors checked against closed forms.
+file(GLOB LUCENT_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
+add_executable(lucent_e2e_tests ${LUCENT_E2E_TESTS})
+target_link_libraries(lucent_e2e_tests PRIVATE lucent_processors lucent_imageio lucent_core
+  GTest::gtest_main)
+target_compile_definitions(lucent_e2e_tests PRIVATE
+  LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  LUCENT_CLI="$<TARGET_FILE:lucent>")
+add_dependencies(lucent_e2e_tests lucent imageinvert)
+gtest_discover_tests(lucent_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

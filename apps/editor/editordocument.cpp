@@ -159,7 +159,7 @@ private:
             Processor& p = doc_.processorOrThrow(name);
             QPointF pos = forward ? to : from;
             EditorDocument::setPosition(p, pos);
-            emit doc_.nodeMoved(qstr(name), pos);
+            emit doc_.nodeMoved(qstr(name), EditorDocument::position(p).value_or(pos));
         }
     }
     Moves moves_;

@@ -1,0 +1,115 @@
+#pragma once
+// Rendering in the editor. The RenderController evaluates the network through core's
+// Evaluator in core's own headless GL context (OSMesa by default), exactly as `lucent run`
+// does, and reads the chosen RenderTarget back as a QImage. The Canvas is a plain QWidget
+// that paints that image: no Qt GL context shares the process with core's, which keeps
+// Qt's GL integration and core's OSMesa shim out of each other's way (see docs/editor.md).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <QImage>
+#include <QObject>
+#include <QPoint>
+#include <QTimer>
+#include <QWidget>
+
+#include "core/evaluator.h"
+
+namespace lucent {
+class GLContext;
+class ShaderManager;
+}  // namespace lucent
+
+namespace lucent::editor {
+
+class EditorDocument;
+
+class RenderController : public QObject {
+    Q_OBJECT
+public:
+    /// gl and shaders may be null (no GL available): GL processors then fail and say so.
+    RenderController(EditorDocument& doc, GLContext* gl, ShaderManager* shaders,
+                     QObject* parent = nullptr);
+    ~RenderController() override;
+
+    /// Every RenderTarget outport of the network ("processor.port").
+    std::vector<std::string> imagePorts() const;
+    /// The port an ImageWriter-like sink consumes, else a sink's own image outport, else the
+    /// last image outport.
+    std::string defaultPort() const;
+    /// The shown port; "" selects the default.
+    void setPort(const std::string& path);
+    std::string port() const;
+    /// The camera property the canvas drives: one of the producer's, else the nearest
+    /// upstream processor's (links carry it to the others). "" when there is none.
+    std::string cameraPath() const;
+
+    const EvaluationReport& lastReport() const { return report_; }
+    const QImage& image() const { return image_; }
+    int renderCount() const { return renders_; }
+
+public slots:
+    /// Coalesces requests: one evaluation after the current events are handled.
+    void requestRender();
+    void renderNow();
+    /// Evaluates every sink, as `lucent run` does (writers write their files).
+    void runSinks();
+
+signals:
+    void rendered(const QImage& image);
+    void reportReady(const lucent::EvaluationReport& report);
+    /// level: 0 info, 1 warning, 2 error.
+    void logMessage(const QString& text, int level);
+    void portsChanged();
+
+private:
+    void detach();
+    void attach();
+    void handleReport(const EvaluationReport& report);
+    Processor* producer() const;
+
+    EditorDocument& doc_;
+    GLContext* gl_;
+    ShaderManager* shaders_;
+    std::unique_ptr<Evaluator> evaluator_;
+    std::string port_;
+    EvaluationReport report_;
+    QImage image_;
+    QTimer timer_;
+    int renders_ = 0;
+    std::vector<std::string> lastErrors_;
+};
+
+/// Shows the controller's image (aspect kept) and turns mouse input into camera edits:
+/// left drag rotates about the center, right drag or shift+left drag pans, the wheel zooms.
+class Canvas : public QWidget {
+    Q_OBJECT
+public:
+    Canvas(EditorDocument& doc, RenderController& renderer, QWidget* parent = nullptr);
+    QSize sizeHint() const override { return {520, 520}; }
+    /// Where the image is drawn, in widget coordinates.
+    QRect imageRect() const;
+
+public slots:
+    void setImage(const QImage& image);
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void wheelEvent(QWheelEvent* e) override;
+
+private:
+    enum class Drag { None, Rotate, Pan };
+    void applyCamera(Drag mode, QPoint delta, double zoomSteps);
+
+    EditorDocument& doc_;
+    RenderController& renderer_;
+    QImage image_;
+    Drag drag_ = Drag::None;
+    QPoint last_;
+};
+
+}  // namespace lucent::editor

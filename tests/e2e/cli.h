@@ -1,0 +1,43 @@
+#pragma once
+// Runs the lucent tool and captures its output.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+namespace lucent::test {
+
+struct CliResult {
+    int exitCode = -1;
+    std::string out;  // stdout and stderr together
+};
+
+inline CliResult runLucent(const std::string& args) {
+    std::string cmd = std::string(LUCENT_CLI) + " " + args + " 2>&1";
+    CliResult r;
+    FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    int status = ::pclose(p);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return r;
+}
+
+inline std::filesystem::path freshDir(const std::string& name) {
+    auto d = std::filesystem::temp_directory_path() /
+             ("lucent-e2e-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+inline std::string network(const std::string& name) {
+    return std::string(LUCENT_SOURCE_DIR) + "/networks/" + name;
+}
+
+inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+}  // namespace lucent::test

@@ -1,0 +1,143 @@
+// The lucent tool's commands, flags and error messages.
+#include <gtest/gtest.h>
+
+#include "tests/e2e/cli.h"
+
+using namespace lucent::test;
+
+namespace {
+std::string data(const std::string& f) { return std::string(LUCENT_SOURCE_DIR) + "/tests/data/" + f; }
+bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+}  // namespace
+
+TEST(CliTest, HelpOnEveryCommand) {
+    for (const char* c : {"run", "validate", "list", "info"}) {
+        auto r = runLucent(std::string(c) + " --help");
+        EXPECT_EQ(r.exitCode, 0) << c;
+        EXPECT_TRUE(contains(r.out, std::string("usage: lucent ") + c)) << r.out;
+    }
+    auto r = runLucent("--help");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(contains(r.out, "commands:"));
+}
+
+TEST(CliTest, UnknownCommandsFlagsAndBadValuesAreUsageErrors) {
+    auto r = runLucent("render x.xml");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "unknown command 'render'")) << r.out;
+
+    r = runLucent("run " + network("showcase.xml") + " --fast");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "unknown option '--fast'")) << r.out;
+
+    r = runLucent("run " + network("showcase.xml") + " --size 512");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "WxH")) << r.out;
+
+    r = runLucent("run " + network("showcase.xml") + " --frames 0");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "--frames")) << r.out;
+
+    r = runLucent("run " + network("showcase.xml") + " --gl vulkan");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "osmesa")) << r.out;
+
+    r = runLucent("run " + network("showcase.xml") + " --set raycaster.samplingRate=fast");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "raycaster.samplingRate")) << r.out;
+    EXPECT_TRUE(contains(r.out, "float in [0.01, 64]")) << r.out;
+
+    r = runLucent("run " + network("showcase.xml") + " --set raycaster.speed=1");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "no property 'speed'")) << r.out;
+
+    r = runLucent("run " + network("showcase.xml") + " --set nonsense");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "processor.property=value")) << r.out;
+}
+
+TEST(CliTest, MissingAndBrokenNetworksNameFileAndLine) {
+    auto r = runLucent("run /nonexistent/net.xml");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.out, "/nonexistent/net.xml")) << r.out;
+
+    r = runLucent("validate " + data("networks/broken.xml"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.out, "broken.xml:4: property 'source.generator': unknown option 'hexagon'")) << r.out;
+    EXPECT_TRUE(contains(r.out, "broken.xml:7: property 'raycaster.samplingRate': 1000 is out of range")) << r.out;
+    EXPECT_TRUE(contains(r.out, "broken.xml:10: cannot connect 'source.volume' (Volume) to 'writer.image' (RenderTarget)")) << r.out;
+    EXPECT_TRUE(contains(r.out, "broken.xml:6: required inport 'raycaster.volume' (Volume) is not connected")) << r.out;
+
+    r = runLucent("run " + data("networks/broken.xml"));
+    EXPECT_EQ(r.exitCode, 1);
+}
+
+TEST(CliTest, JsonReportsRunsTimesAndPruning) {
+    auto dir = freshDir("json");
+    auto r = runLucent("run " + data("networks/dangling.xml") + " --output " + quoted(dir) +
+                       " --frames 3 --orbit 10 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    // The source is read once; the camera turns every frame, so what depends on it re-runs.
+    EXPECT_TRUE(contains(r.out, "{\"name\":\"source\",\"type\":\"VolumeSource\",\"runs\":1,")) << r.out;
+    EXPECT_TRUE(contains(r.out, "{\"name\":\"eep\",\"type\":\"EntryExitPoints\",\"runs\":3,")) << r.out;
+    EXPECT_TRUE(contains(r.out, "{\"name\":\"raycaster\",\"type\":\"Raycaster\",\"runs\":3,")) << r.out;
+    EXPECT_TRUE(contains(r.out, "{\"name\":\"unused\",\"type\":\"Raycaster\",\"runs\":0,")) << r.out;
+    EXPECT_TRUE(contains(r.out, "\"frame_ms_median\":")) << r.out;
+    EXPECT_TRUE(contains(r.out, "\"gpu_ms\":")) << r.out;
+    EXPECT_TRUE(contains(r.out, "\"errors\":[]")) << r.out;
+    std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, ProcessorFailuresNameTheProcessorAndExitNonZero) {
+    auto dir = freshDir("fail");
+    auto r = runLucent("run " + network("showcase.xml") + " --output " + quoted(dir) +
+                       " --set source.file=missing.nii.gz --size 32x32");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.out, "'source' (VolumeSource) failed in process")) << r.out;
+    EXPECT_TRUE(contains(r.out, "missing.nii.gz")) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "showcase.png")) << "no output from a failed run";
+    std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, UnwritableOutputIsAClearErrorWithoutPartialFiles) {
+    auto dir = freshDir("ro");
+    auto r = runLucent("run " + network("procedural-cube.xml") + " --output " + quoted(dir) +
+                       " --set writer.file=no/such/folder/x.png");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.out, "'writer' (ImageWriter) failed in process")) << r.out;
+    EXPECT_TRUE(contains(r.out, "does not exist")) << r.out;
+    std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, ListShowsProcessorsPortsPropertiesAndPluginOrigin) {
+    auto r = runLucent("list");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    for (const char* t : {"VolumeSource", "TransferFunction", "EntryExitPoints", "Raycaster", "ImageWriter"})
+        EXPECT_TRUE(contains(r.out, t)) << t;
+    EXPECT_TRUE(contains(r.out, "prop samplingRate : float in [0.01, 64] = 2"));
+    EXPECT_TRUE(contains(r.out, "ImageInvert"));
+    EXPECT_TRUE(contains(r.out, "(plugin: "));
+    r = runLucent("list --json");
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(contains(r.out, "\"type\":\"ImageInvert\""));
+    EXPECT_TRUE(contains(r.out, "lucent-imageinvert.so"));
+}
+
+TEST(CliTest, PluginDirMustExist) {
+    auto r = runLucent("list --plugin-dir /nonexistent/plugins");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "/nonexistent/plugins")) << r.out;
+}
+
+TEST(CliTest, InfoDescribesARealVolume) {
+    const char* mri = "/usr/share/mricron/templates/ch2.nii.gz";
+    if (!std::filesystem::exists(mri)) GTEST_SKIP() << "mricron-data not installed";
+    auto r = runLucent(std::string("info ") + mri);
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_TRUE(contains(r.out, "181 x 217 x 181"));
+    EXPECT_TRUE(contains(r.out, "uint8"));
+    EXPECT_TRUE(contains(r.out, "7109137 bytes"));
+    r = runLucent("info /nonexistent.nrrd");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.out, "/nonexistent.nrrd")) << r.out;
+}
