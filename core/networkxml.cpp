@@ -82,8 +82,18 @@ private:
             std::string n = a->Name();
             if (n == "imageSize") {
                 try {
-                    auto v = parseFloats(a->Value(), 2, "setting 'imageSize'");
-                    net.setImageSize({int(v[0]), int(v[1])});
+                    std::vector<std::string> parts;
+                    for (auto& t : split(trim(a->Value()), ' '))
+                        if (!t.empty()) parts.push_back(t);
+                    if (parts.size() != 2)
+                        throw ValueError(std::string("setting 'imageSize': expected 'W H', got '") +
+                                         a->Value() + "'");
+                    long long w = parseInt(parts[0], "setting 'imageSize' width");
+                    long long h = parseInt(parts[1], "setting 'imageSize' height");
+                    if (w < 1 || h < 1 || w > 16384 || h > 16384)
+                        throw ValueError("setting 'imageSize': " + std::to_string(w) + "x" +
+                                         std::to_string(h) + " is outside 1x1 .. 16384x16384");
+                    net.setImageSize({int(w), int(h)});
                 } catch (const Error& err) {
                     issue(e->GetLineNum(), err.what());
                 }

@@ -149,6 +149,10 @@ TEST(NetworkXmlTest, VersionRootAndAttributesAreChecked) {
               std::string::npos);
     EXPECT_NE(issuesOf(wrap("<Processor name=\"x\"/>\n"))[0].message.find("'type'"),
               std::string::npos);
+    EXPECT_NE(issuesOf(wrap("<Settings imageSize=\"12.5 10\"/>\n"))[0].message.find("integer"),
+              std::string::npos);
+    EXPECT_NE(issuesOf(wrap("<Settings imageSize=\"0 10\"/>\n"))[0].message.find("outside"),
+              std::string::npos);
     EXPECT_THROW(parseNetwork(wrap("<Processor type=\"Nope\" name=\"x\"/>\n"), "f.xml", registry()),
                  NetworkLoadError);
 }
