@@ -2,7 +2,8 @@
 file(GLOB LUCENT_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/image/metrics.cpp)
 
 add_library(lucent_core SHARED ${LUCENT_CORE_SOURCES})
 add_library(Lucent::core ALIAS lucent_core)

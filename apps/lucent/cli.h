@@ -64,5 +64,6 @@ int runCommand(Args& args);
 int validateCommand(Args& args);
 int listCommand(Args& args);
 int infoCommand(Args& args);
+int compareCommand(Args& args);
 
 }  // namespace lucent::cli

@@ -141,3 +141,28 @@ TEST(CliTest, InfoDescribesARealVolume) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.out, "/nonexistent.nrrd")) << r.out;
 }
+
+TEST(CliTest, CompareReportsMetricsAndWritesAHeatmap) {
+    auto dir = freshDir("cmp");
+    ASSERT_EQ(runLucent("run " + network("procedural-cube.xml") + " --output " + quoted(dir)).exitCode, 0);
+    ASSERT_EQ(runLucent("run " + network("procedural-cube.xml") + " --output " + quoted(dir) +
+                        " --set writer.file=b.png --set raycaster.samplingRate=0.5").exitCode, 0);
+    auto same = runLucent("compare " + quoted(dir / "procedural-cube.png") + " " +
+                          quoted(dir / "procedural-cube.png") + " --json");
+    ASSERT_EQ(same.exitCode, 0) << same.out;
+    EXPECT_TRUE(contains(same.out, "\"rmse\":0,\"psnr\":null,\"ssim\":1")) << same.out;
+    auto diff = runLucent("compare " + quoted(dir / "procedural-cube.png") + " " +
+                          quoted(dir / "b.png") + " --diff " + quoted(dir / "heat.png"));
+    ASSERT_EQ(diff.exitCode, 0) << diff.out;
+    EXPECT_TRUE(contains(diff.out, "nan_pixels 0 of 16384")) << diff.out;
+    EXPECT_TRUE(std::filesystem::exists(dir / "heat.png"));
+    auto bad = runLucent("compare " + quoted(dir / "procedural-cube.png"));
+    EXPECT_EQ(bad.exitCode, 2);
+    auto mismatch = runLucent("run " + network("procedural-cube.xml") + " --output " + quoted(dir) +
+                              " --set writer.file=small.png --size 64x64");
+    ASSERT_EQ(mismatch.exitCode, 0);
+    auto sizes = runLucent("compare " + quoted(dir / "procedural-cube.png") + " " + quoted(dir / "small.png"));
+    EXPECT_EQ(sizes.exitCode, 1);
+    EXPECT_TRUE(contains(sizes.out, "differ in size")) << sizes.out;
+    std::filesystem::remove_all(dir);
+}
