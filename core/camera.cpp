@@ -45,8 +45,8 @@ std::string cameraToString(const Camera& c) {
            ";orthoHeight=" + formatFloat(c.orthoHeight);
 }
 
-Camera cameraFromString(const std::string& s) {
-    Camera c;
+Camera cameraFromString(const std::string& s, const Camera& base) {
+    Camera c = base;
     auto kv = parseKeyValues(s, {"eye", "center", "up", "fovy", "projection", "orthoHeight"},
                              "camera");
     for (auto& [k, v] : kv) {

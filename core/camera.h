@@ -29,7 +29,7 @@ struct Camera {
 
 /// "eye=x y z;center=x y z;up=x y z;fovy=f;projection=perspective|orthographic;orthoHeight=f"
 std::string cameraToString(const Camera& c);
-/// Parses the format above; keys may be omitted (defaults kept). Throws ValueError.
-Camera cameraFromString(const std::string& s);
+/// Parses the format above; omitted keys keep their value in `base`. Throws ValueError.
+Camera cameraFromString(const std::string& s, const Camera& base = Camera{});
 
 }  // namespace lucent

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -174,6 +175,9 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
             }
             if (gl_) glFinish();
             run.cpuMs = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+            // The GL work lies inside the wall-clock span; llvmpipe sometimes answers a
+            // context's first queries with garbage: report those as unknown (NaN).
+            if (query_ && run.gpuMs > run.cpuMs + 1.0) run.gpuMs = std::nan("");
             if (gl_) {
                 std::string err = gl_->checkErrors();
                 std::string dbg = gl_->takeDebugMessages();

@@ -18,7 +18,7 @@ struct ProcessorRun {
     std::string note;
     bool failed = false;
     double cpuMs = 0.0;  // wall time of process(), GL finished
-    double gpuMs = 0.0;  // GL_TIME_ELAPSED of process()
+    double gpuMs = 0.0;  // GL_TIME_ELAPSED of process(); NaN when the driver gave nonsense
     std::int64_t gpuBytes = 0;  // GPU memory held by resources it allocated so far
 };
 

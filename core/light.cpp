@@ -12,8 +12,8 @@ std::string lightToString(const Light& l) {
            ";attenuation=" + formatVec(l.attenuation);
 }
 
-Light lightFromString(const std::string& s) {
-    Light l;
+Light lightFromString(const std::string& s, const Light& base) {
+    Light l = base;
     auto kv = parseKeyValues(
         s, {"type", "position", "ambient", "diffuse", "specular", "attenuation"}, "light");
     for (auto& [k, v] : kv) {

@@ -23,6 +23,7 @@ struct Light {
 
 /// "type=point;position=x y z;ambient=r g b;diffuse=r g b;specular=r g b;attenuation=c l q"
 std::string lightToString(const Light& l);
-Light lightFromString(const std::string& s);
+/// Omitted keys keep their value in `base`. Throws ValueError.
+Light lightFromString(const std::string& s, const Light& base = Light{});
 
 }  // namespace lucent

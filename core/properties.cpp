@@ -182,11 +182,14 @@ TransferFunctionProperty::TransferFunctionProperty(std::string id, std::string l
                     level) {}
 std::string TransferFunctionProperty::toString() const { return transferFunctionToString(get()); }
 void TransferFunctionProperty::fromString(const std::string& s) {
+    // Only parse errors get this property's name here; set() names it itself.
+    TransferFunction v;
     try {
-        set(transferFunctionFromString(s));
+        v = transferFunctionFromString(s);
     } catch (const ValueError& e) {
         throw ValueError(what() + ": " + e.what());
     }
+    set(v);
 }
 void TransferFunctionProperty::validate(const TransferFunction& tf) const {
     if (tf.keys().empty()) throw ValueError(what() + ": a transfer function needs at least one key");
@@ -200,11 +203,14 @@ CameraProperty::CameraProperty(std::string id, std::string label, std::string de
 }
 std::string CameraProperty::toString() const { return cameraToString(get()); }
 void CameraProperty::fromString(const std::string& s) {
+    // Only parse errors get this property's name here; set() names it itself.
+    Camera v;
     try {
-        set(cameraFromString(s));
+        v = cameraFromString(s, get());
     } catch (const ValueError& e) {
         throw ValueError(what() + ": " + e.what());
     }
+    set(v);
 }
 std::string CameraProperty::constraints() const {
     return "'eye=x y z;center=x y z;up=x y z;fovy=deg;projection=perspective|orthographic;"
@@ -229,11 +235,14 @@ LightProperty::LightProperty(std::string id, std::string label, std::string desc
 }
 std::string LightProperty::toString() const { return lightToString(get()); }
 void LightProperty::fromString(const std::string& s) {
+    // Only parse errors get this property's name here; set() names it itself.
+    Light v;
     try {
-        set(lightFromString(s));
+        v = lightFromString(s, get());
     } catch (const ValueError& e) {
         throw ValueError(what() + ": " + e.what());
     }
+    set(v);
 }
 std::string LightProperty::constraints() const {
     return "'type=point|directional;position=x y z;ambient=r g b;diffuse=r g b;specular=r g b;"

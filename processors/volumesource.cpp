@@ -22,8 +22,8 @@ VoxelType parseType(const std::string& s) {
 }  // namespace
 
 VolumeSource::VolumeSource()
-    : file("file", "File", "Volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd)", "",
-           FileProperty::Mode::Open, "Volumes (*.dat *.nrrd *.nhdr *.nii *.nii.gz *.mhd)"),
+    : file("file", "File", "Volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha)", "",
+           FileProperty::Mode::Open, "Volumes (*.dat *.nrrd *.nhdr *.nii *.nii.gz *.mhd *.mha)"),
       generator("generator", "Generator", "'file' reads `file`; otherwise a procedural shape",
                 generatorOptions(), "file"),
       size("size", "Size", "Edge length of procedural volumes in voxels", 64, 1, 1024),

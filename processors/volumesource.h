@@ -8,7 +8,7 @@ namespace lucent {
 /// Reads a volume file or generates a procedural volume.
 /// Outport  volume: the volume.
 /// Properties:
-///   file       path of a .dat/.nrrd/.nhdr/.nii/.nii.gz/.mhd file, relative to the network file;
+///   file       path of a .dat/.nrrd/.nhdr/.nii/.nii.gz/.mhd/.mha file, relative to the network file;
 ///              used when generator is "file".
 ///   generator  "file" or a procedural shape (sphere, torus, marschner-lobb, cube-in-cube,
 ///              cornell).

@@ -160,6 +160,7 @@ void RenderController::renderNow() {
     Processor* p = producer();
     if (!p) {
         image_ = QImage();
+        status_.clear();
         emit rendered(image_);
         return;
     }
@@ -172,9 +173,14 @@ void RenderController::renderNow() {
         auto* out = asImagePort(dynamic_cast<OutportBase*>(&doc_.network().findPort(port())));
         auto rt = out ? out->data() : nullptr;
         image_ = rt ? toQImage(rt->readImage()) : QImage();
+        status_.clear();
+        if (image_.isNull())
+            if (const ProcessorRun* run = report.find(p->name()))
+                status_ = qstr(p->label() + ": " + (run->note.empty() ? "no output" : run->note));
     } catch (const std::exception& e) {
         report.errors.push_back(std::string("evaluation: ") + e.what());
         image_ = QImage();
+        status_ = QString::fromUtf8(e.what());
     }
     handleReport(report);
     emit rendered(image_);
@@ -234,9 +240,9 @@ void Canvas::paintEvent(QPaintEvent*) {
     p.fillRect(rect(), QColor(24, 26, 31));
     if (image_.isNull()) {
         p.setPen(QColor(140, 145, 155));
-        p.drawText(rect(), Qt::AlignCenter,
-                   renderer_.port().empty() ? tr("No image port in the network")
-                                            : tr("No image (see the log)"));
+        QString text = renderer_.port().empty() ? tr("No image port in the network")
+                                                : tr("No image") + "\n" + renderer_.statusText();
+        p.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, text);
         return;
     }
     // A checkerboard shows where the image is transparent.
@@ -280,7 +286,12 @@ void Canvas::wheelEvent(QWheelEvent* e) {
 void Canvas::applyCamera(Drag mode, QPoint delta, double zoomSteps) {
     std::string path = renderer_.cameraPath();
     if (path.empty()) return;
-    auto* prop = dynamic_cast<CameraProperty*>(&doc_.network().findProperty(path));
+    CameraProperty* prop = nullptr;
+    try {
+        prop = dynamic_cast<CameraProperty*>(&doc_.network().findProperty(path));
+    } catch (const std::exception&) {
+        return;  // the camera's processor is gone; the next render picks another
+    }
     if (!prop) return;
     Camera cam = prop->get();
     glm::vec3 offset = cam.eye - cam.center;

@@ -48,6 +48,8 @@ public:
     const EvaluationReport& lastReport() const { return report_; }
     const QImage& image() const { return image_; }
     int renderCount() const { return renders_; }
+    /// Why there is no image ("" when there is one or no port at all).
+    const QString& statusText() const { return status_; }
 
 public slots:
     /// Coalesces requests: one evaluation after the current events are handled.
@@ -76,6 +78,7 @@ private:
     std::string port_;
     EvaluationReport report_;
     QImage image_;
+    QString status_;
     QTimer timer_;
     int renders_ = 0;
     std::vector<std::string> lastErrors_;

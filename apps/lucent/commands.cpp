@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <cstdio>
 #include <iostream>
 
@@ -166,7 +168,7 @@ int runCommand(Args& args) {
             if (!r.ran) continue;
             ++s.runs;
             s.cpu.push_back(r.cpuMs);
-            s.gpu.push_back(r.gpuMs);
+            if (std::isfinite(r.gpuMs)) s.gpu.push_back(r.gpuMs);
         }
     }
 
@@ -336,7 +338,7 @@ int infoCommand(Args& args) {
         if (args.flag("--help") || args.flag("-h")) {
             std::cout << "usage: lucent info VOLUME [--json]\n\n"
                          "Prints dimensions, voxel type, spacing, value range and memory size of a\n"
-                         "volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd).\n";
+                         "volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha).\n";
             return 0;
         } else if (args.flag("--json")) json = true;
         else if (args.peek().rfind("-", 0) == 0) args.unknown();

@@ -32,7 +32,7 @@ public:
     std::string renderer() const;  // GL_RENDERER
 
     /// Label used for KHR_debug messages and glGetError reports, normally the processor
-    /// being run ("Raycaster 'rc'"). The evaluator sets it around each processor.
+    /// being run ("'rc' (Raycaster)"). The evaluator sets it around each processor.
     void setActiveLabel(std::string label) { label_ = std::move(label); }
     const std::string& activeLabel() const { return label_; }
 

@@ -25,7 +25,7 @@ struct VolumeReadOptions {
     std::size_t maxBytes = std::size_t(8) << 30;
 };
 
-/// Reads by extension: .dat (Voreen, with its .raw), .nrrd, .nhdr, .nii, .nii.gz, .mhd.
+/// Reads by extension: .dat (Voreen, with its .raw), .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha.
 std::shared_ptr<Volume> readVolume(const std::string& path, const VolumeReadOptions& opts = {});
 /// The extensions readVolume understands, for help texts and file choosers.
 std::vector<std::string> volumeFileExtensions();

@@ -75,6 +75,16 @@ TEST(PropertyTest, CameraAndLightRoundTripAndValidate) {
     EXPECT_THROW(cam.fromString("eye=0 0 5;up=0 0 1"), ValueError);      // up parallel
     EXPECT_THROW(cam.fromString("fovy=180"), ValueError);
     EXPECT_THROW(cam.fromString("zoom=2"), ValueError);  // unknown key
+    try {
+        cam.fromString("eye=0 0 0;center=0 0 0");
+    } catch (const ValueError& e) {
+        std::string m = e.what();
+        EXPECT_EQ(m.find("property"), m.rfind("property")) << "named once: " << m;
+    }
+    // Omitted keys keep the current value.
+    cam.fromString("fovy=20");
+    EXPECT_EQ(cam.get().eye, c.eye);
+    EXPECT_EQ(cam.get().fovy, 20.0f);
 
     LightProperty light("light", "Light", "", Light{});
     EXPECT_THROW(light.fromString("attenuation=0 0 0"), ValueError);

@@ -1,0 +1,189 @@
+// The editor's widgets driven through QtTest: rendering into the canvas, camera dragging,
+// connecting by dragging between ports, deleting with undo, property widgets, the palette,
+// and processor failures landing in the log instead of killing the editor.
+#include "core/gl/glcontext.h"
+#include "core/gl/shadermanager.h"
+#include "core/properties.h"
+#include "core/registry.h"
+#include "processors/builtin.h"
+
+#include <memory>
+
+#include <QDoubleSpinBox>
+#include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QTest>
+
+#include "apps/editor/canvas.h"
+#include "apps/editor/editordocument.h"
+#include "apps/editor/graphview.h"
+#include "apps/editor/mainwindow.h"
+#include "apps/editor/propertypanel.h"
+
+using namespace lucent;
+using namespace lucent::editor;
+
+class EditorGuiTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() {
+        registerBuiltinProcessors(registry_);
+        gl_ = GLContext::create(GLBackend::OSMesa);
+        shaders_ = std::make_unique<ShaderManager>();
+    }
+    void init() {
+        window_ = std::make_unique<MainWindow>(registry_, gl_.get(), shaders_.get(), false);
+        QVERIFY(window_->openFile(QString(LUCENT_SOURCE_DIR) + "/networks/showcase.xml"));
+        window_->show();
+        window_->renderer().renderNow();
+    }
+    void cleanup() {
+        window_->document().undoStack()->setClean();
+        window_.reset();
+    }
+    void cleanupTestCase() {
+        gl_->makeCurrent();
+        shaders_.reset();
+        gl_.reset();
+    }
+
+    void rendersShowcaseIntoTheCanvas() {
+        QCOMPARE(window_->renderer().port(), std::string("raycaster.image"));
+        QVERIFY(window_->renderer().lastReport().ok());
+        const QImage& img = window_->renderer().image();
+        QCOMPARE(img.size(), QSize(512, 512));
+        QVERIFY(img.pixelColor(256, 256) != img.pixelColor(5, 5));  // the head, not background
+        // Sinks are not run for the canvas: no file is written on every change.
+        QVERIFY(window_->renderer().lastReport().outputs.empty());
+        QCOMPARE(window_->renderer().cameraPath(), std::string("raycaster.camera"));
+    }
+
+    void canvasDragRotatesTheLinkedCamera() {
+        auto& net = window_->document().network();
+        const std::string before = net.findProperty("eep.camera").toString();
+        int commands = window_->document().undoStack()->count();
+        auto* canvas = window_->findChild<Canvas*>();
+        QVERIFY(canvas);
+        QPoint c = canvas->rect().center();
+        QTest::mousePress(canvas, Qt::LeftButton, {}, c);
+        QTest::mouseMove(canvas, c + QPoint(40, 0));
+        QTest::mouseMove(canvas, c + QPoint(80, 10));
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, c + QPoint(80, 10));
+        QVERIFY(net.findProperty("raycaster.camera").toString() != before);
+        QCOMPARE(net.findProperty("eep.camera").toString(), net.findProperty("raycaster.camera").toString());
+        QCOMPARE(window_->document().undoStack()->count(), commands + 1);  // one drag, one step
+        window_->renderer().renderNow();
+        QVERIFY(window_->renderer().lastReport().ok());
+        window_->document().undoStack()->undo();
+        QCOMPARE(net.findProperty("eep.camera").toString(), before);
+
+        // Wheel zoom moves the eye towards the center.
+        const auto& cam = static_cast<CameraProperty&>(net.findProperty("raycaster.camera"));
+        float dist = glm::length(cam.get().eye - cam.get().center);
+        QWheelEvent wheel(QPointF(c), canvas->mapToGlobal(QPointF(c)), QPoint(), QPoint(0, 120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(canvas, &wheel);
+        QVERIFY(glm::length(cam.get().eye - cam.get().center) < dist);
+    }
+
+    void draggingBetweenPortsConnects() {
+        auto& doc = window_->document();
+        QVERIFY(doc.disconnectPorts("raycaster.image", "writer.image"));
+        GraphScene& scene = window_->graph();
+        PortItem* out = scene.node("raycaster")->portItem("image");
+        PortItem* in = scene.node("writer")->portItem("image");
+        QVERIFY(out && in);
+        scene.beginConnectionDrag(out, out->anchor());
+        scene.updateConnectionDrag((out->anchor() + in->anchor()) / 2);
+        scene.endConnectionDrag(in->anchor());
+        auto& net = doc.network();
+        QVERIFY(net.isConnected(static_cast<OutportBase&>(net.findPort("raycaster.image")),
+                                static_cast<InportBase&>(net.findPort("writer.image"))));
+        QCOMPARE(in->edges.size(), std::size_t(1));
+    }
+
+    void refusedConnectionShowsTheReason() {
+        GraphScene& scene = window_->graph();
+        QSignalSpy refused(&scene, &GraphScene::refused);
+        int commands = window_->document().undoStack()->count();
+        PortItem* out = scene.node("source")->portItem("volume");
+        PortItem* in = scene.node("raycaster")->portItem("tf");
+        scene.beginConnectionDrag(out, out->anchor());
+        scene.endConnectionDrag(in->anchor());
+        QCOMPARE(refused.count(), 1);
+        QString reason = refused.front().front().toString();
+        QVERIFY2(reason.contains("Volume") && reason.contains("TransferFunction"), qPrintable(reason));
+        QCOMPARE(window_->document().undoStack()->count(), commands);
+        QVERIFY(window_->findChild<QPlainTextEdit*>()->toPlainText().contains("TransferFunction"));
+    }
+
+    void deleteSelectionAndUndo() {
+        GraphScene& scene = window_->graph();
+        scene.selectProcessor("raycaster");
+        scene.deleteSelection();
+        QVERIFY(!window_->document().network().processor("raycaster"));
+        QVERIFY(!scene.node("raycaster"));
+        window_->renderer().renderNow();  // no image port left but the writer's: no crash
+        window_->document().undoStack()->undo();
+        QVERIFY(scene.node("raycaster"));
+        QCOMPARE(scene.node("writer")->portItem("image")->edges.size(), std::size_t(1));
+        QCOMPARE(window_->document().network().links().size(), std::size_t(1));
+        window_->renderer().renderNow();
+        QVERIFY(window_->renderer().lastReport().ok());
+        QVERIFY(!window_->renderer().image().isNull());
+    }
+
+    void propertyWidgetsEditLiveAndUndo() {
+        window_->graph().selectProcessor("raycaster");
+        auto* panel = window_->findChild<PropertyPanel*>();
+        QCOMPARE(panel->processorName(), QString("raycaster"));
+        auto spins = panel->findChildren<QDoubleSpinBox*>();
+        QVERIFY(!spins.isEmpty());
+        spins.front()->setValue(3.0);  // samplingRate
+        auto& rate = window_->document().network().findProperty("raycaster.samplingRate");
+        QCOMPARE(rate.toString(), std::string("3"));
+        window_->document().undoStack()->undo();
+        QCOMPARE(rate.toString(), std::string("2"));
+        QCOMPARE(spins.front()->value(), 2.0);
+    }
+
+    void transferFunctionEditorShowsTheHistogram() {
+        window_->graph().selectProcessor("tf");
+        auto* tfe = window_->findChild<TransferFunctionEditor*>();
+        QVERIFY(tfe);
+        QCOMPARE(tfe->keys().size(), std::size_t(6));
+        double total = 0;
+        for (double b : tfe->histogram()) total += b;
+        QVERIFY(total > 1000);
+    }
+
+    void paletteAddsProcessors() {
+        auto* palette = window_->findChild<Palette*>();
+        QVERIFY(palette);
+        emit palette->addRequested("Raycaster");
+        QVERIFY(window_->document().network().processor("raycaster2"));
+        QVERIFY(window_->graph().node("raycaster2"));
+        QCOMPARE(window_->findChild<PropertyPanel*>()->processorName(), QString("raycaster2"));
+    }
+
+    void processorFailureGoesToTheLog() {
+        QVERIFY(window_->document().setProperty("source.file", "/nonexistent/volume.nii"));
+        window_->renderer().renderNow();
+        QVERIFY(!window_->renderer().lastReport().ok());
+        QString log = window_->findChild<QPlainTextEdit*>()->toPlainText();
+        QVERIFY2(log.contains("'source' (VolumeSource)"), qPrintable(log));
+        window_->document().undoStack()->undo();
+        window_->renderer().renderNow();
+        QVERIFY(window_->renderer().lastReport().ok());
+    }
+
+private:
+    ProcessorRegistry registry_;
+    std::unique_ptr<GLContext> gl_;
+    std::unique_ptr<ShaderManager> shaders_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(EditorGuiTest)
+#include "test_editorgui.moc"
