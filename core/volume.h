@@ -70,6 +70,10 @@ public:
     /// Human-readable origin ("file.nii.gz", "procedural sphere 64^3").
     const std::string& source() const { return source_; }
     void setSource(std::string s) { source_ = std::move(s); }
+    /// The procedural shape this volume was sampled from ("" for data from files), so the
+    /// CPU reference can use the analytic gradient (proceduralGradient).
+    const std::string& proceduralShape() const { return proceduralShape_; }
+    void setProceduralShape(std::string s) { proceduralShape_ = std::move(s); }
 
     /// The GL texture for this volume (native precision, linear filtering), uploaded on first
     /// call with a current GL context. Float data has NaN/Inf replaced by 0 on upload.
@@ -84,6 +88,7 @@ private:
     glm::mat4 world_{1.0f};
     std::vector<std::uint8_t> data_;
     std::string source_;
+    std::string proceduralShape_;
     glm::dvec2 dataRange_{0.0, 1.0};
     bool hasDataRange_ = false;
     mutable std::once_flag rangeOnce_;

@@ -164,6 +164,7 @@ std::shared_ptr<Volume> generateVolume(const std::string& shape, glm::ivec3 dims
                                         std::to_string(dims.z));
     // Spacing 1: the volume spans dims voxels in world units.
     auto vol = std::make_shared<Volume>(dims, type);
+    vol->setProceduralShape(shape);
     vol->setSource("procedural " + shape + " " + std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
                    std::to_string(dims.z));
 
