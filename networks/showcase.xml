@@ -17,6 +17,10 @@
     <Processor type="Raycaster" name="raycaster">
         <Property id="samplingRate" value="2"/>
         <Property id="background" value="0.08 0.09 0.12 1"/>
+        <Property id="shading" value="phong"/>
+        <Property id="ks" value="0.4"/>
+        <Property id="shininess" value="25"/>
+        <Property id="light" value="type=point;position=3 5 3;ambient=0.3 0.3 0.3;diffuse=0.8 0.8 0.8;specular=0.5 0.5 0.5;attenuation=1 0 0"/>
         <MetaData position="100 240"/>
     </Processor>
     <Processor type="ImageWriter" name="writer">

@@ -2,6 +2,7 @@
 
 #include "core/registry.h"
 #include "processors/entryexitpoints.h"
+#include "processors/gradientprecompute.h"
 #include "processors/imagewriter.h"
 #include "processors/raycaster.h"
 #include "processors/transferfunctionsource.h"
@@ -14,6 +15,7 @@ void registerBuiltinProcessors(ProcessorRegistry& r) {
     r.add<TransferFunctionSource>();
     r.add<EntryExitPoints>();
     r.add<Raycaster>();
+    r.add<GradientPrecompute>();
     r.add<ImageWriter>();
 }
 

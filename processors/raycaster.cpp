@@ -1,9 +1,35 @@
 #include "processors/raycaster.h"
 
+#include "core/error.h"
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
 
 namespace lucent {
+
+std::vector<OptionProperty::Option> gradientFilterOptions() {
+    return {{"forward", "Forward differences"},
+            {"backward", "Backward differences"},
+            {"central", "Central differences"},
+            {"sobel", "Sobel 3x3x3"},
+            {"filteredSobel", "Filtered Sobel"}};
+}
+
+std::string gradientMethodDefine(const std::string& key) {
+    if (key == "forward") return "GRADIENT_FORWARD";
+    if (key == "backward") return "GRADIENT_BACKWARD";
+    if (key == "sobel") return "GRADIENT_SOBEL";
+    if (key == "filteredSobel") return "GRADIENT_FILTERED_SOBEL";
+    return "GRADIENT_CENTRAL";
+}
+
+namespace {
+std::vector<OptionProperty::Option> raycasterGradientOptions() {
+    auto opts = gradientFilterOptions();
+    opts.push_back({"precomputed", "Precomputed (gradients inport)"});
+    return opts;
+}
+constexpr int kTFResolution = 1024;
+}  // namespace
 
 Raycaster::Raycaster()
     : samplingRate("samplingRate", "Sampling rate", "Samples per voxel length", 2.0f, 0.01f,
@@ -14,42 +40,116 @@ Raycaster::Raycaster()
       background("background", "Background", "Color behind the volume", {0.0f, 0.0f, 0.0f, 1.0f},
                  InvalidationLevel::InvalidParameters),
       camera("camera", "Camera", "View (link with EntryExitPoints)",
-             Camera{{0.0f, 0.0f, 4.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}) {
+             Camera{{0.0f, 0.0f, 4.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}),
+      shading("shading", "Shading", "none or Blinn-Phong",
+              {{"none", "None"}, {"phong", "Blinn-Phong"}}, "none",
+              InvalidationLevel::InvalidProgram),
+      ambient("ambient", "Ambient", "Ambient term", true, InvalidationLevel::InvalidProgram),
+      diffuse("diffuse", "Diffuse", "Diffuse term", true, InvalidationLevel::InvalidProgram),
+      specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidProgram),
+      ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
+      kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
+      ks("ks", "Specular reflectance", "ks (0 compiles the specular term out)", 1.0f, 0.0f, 1.0f,
+         InvalidationLevel::InvalidParameters),
+      shininess("shininess", "Shininess", "Blinn-Phong exponent", 20.0f, 0.0f, 1000.0f,
+                InvalidationLevel::InvalidParameters),
+      light("light", "Light", "Light source", Light{}),
+      gradient("gradient", "Gradient", "Gradient estimator", raycasterGradientOptions(), "central",
+               InvalidationLevel::InvalidProgram),
+      gradientSource("gradientSource", "Gradient of", "data or classified opacity",
+                     {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
+                     InvalidationLevel::InvalidProgram) {
     addPort(volume);
     addPort(entry);
     addPort(exit);
     addPort(tf);
+    addPort(gradients);
     addPort(image);
-    addProperty(samplingRate);
-    addProperty(ertThreshold);
-    addProperty(background);
-    addProperty(camera);
+    for (Property* p : std::initializer_list<Property*>{
+             &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
+             &specular, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource})
+        addProperty(*p);
 }
 
 void Raycaster::initialize(ProcessContext&) { empty_ = std::make_unique<VertexArray>(); }
+
+std::map<std::string, std::string> Raycaster::shaderDefines() const {
+    std::map<std::string, std::string> d;
+    if (shading.get() == "none") return d;  // no gradient or lighting code at all
+    d["SHADING"] = "1";
+    d["SHADE_AMBIENT"] = ambient.get() ? "1" : "0";
+    d["SHADE_DIFFUSE"] = diffuse.get() ? "1" : "0";
+    d["SHADE_SPECULAR"] = specular.get() && ks.get() > 0.0f ? "1" : "0";
+    if (gradient.get() == "precomputed") d["GRADIENT_PRECOMPUTED"] = "1";
+    else d["GRADIENT_METHOD"] = gradientMethodDefine(gradient.get());
+    if (gradientSource.get() == "alpha") d["GRADIENT_FROM_ALPHA"] = "1";
+    return d;
+}
 
 void Raycaster::process(ProcessContext& ctx) {
     auto vol = volume.data();
     auto entryRT = entry.data();
     auto exitRT = exit.data();
     auto tfData = tf.data();
+    const bool shaded = shading.get() != "none";
+    const bool precomputed = shaded && gradient.get() == "precomputed";
+    std::shared_ptr<const GradientVolume> grads;
+    if (precomputed) {
+        grads = gradients.data();
+        if (!grads)
+            throw Error("gradient is 'precomputed' but the gradients inport has no data "
+                        "(connect a GradientPrecompute)");
+        if (grads->dims != vol->dims())
+            throw Error("precomputed gradients are " + std::to_string(grads->dims.x) + "x" +
+                        std::to_string(grads->dims.y) + "x" + std::to_string(grads->dims.z) +
+                        " but the volume is " + std::to_string(vol->dims().x) + "x" +
+                        std::to_string(vol->dims().y) + "x" + std::to_string(vol->dims().z));
+    }
     glm::ivec2 size = entryRT->size();
     if (!target_) target_ = std::make_shared<RenderTarget>(size);
     else target_->resize(size);
 
-    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", {}});
+    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", shaderDefines()});
     ViewFrame frame = viewFrame(camera.get(), *vol, size);
-    program->setUniform("volumeDims", glm::vec3(vol->dims()));
+    glm::vec3 dims(vol->dims());
+    program->setUniform("volumeDims", dims);
     program->setUniform("samplingRate", samplingRate.get());
     program->setUniform("ertThreshold", ertThreshold.get());
     program->setUniform("background", background.get());
     program->setUniform("textureToClip", frame.textureToClip());
     program->setUniform("volumeToTF", volumeTextureToTF(*vol));
+    if (shaded) {
+        const Camera& cam = camera.get();
+        const Light& l = light.get();
+        program->setUniform("voxelStep", 1.0f / dims);
+        program->setUniform("textureToWorld", frame.textureToWorld);
+        // Normals transform with the inverse transpose; the voxel-unit gradient becomes a
+        // texture-space one by scaling with dims (docs/shading-model.md).
+        glm::mat3 m(frame.textureToWorld);
+        glm::mat3 dimsScale(glm::vec3(dims.x, 0, 0), glm::vec3(0, dims.y, 0), glm::vec3(0, 0, dims.z));
+        program->setUniform("gradientToWorld", glm::inverse(glm::transpose(m)) * dimsScale);
+        program->setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);
+        program->setUniform("lightPosition", l.position);
+        program->setUniform("lightAmbient", l.ambient);
+        program->setUniform("lightDiffuse", l.diffuse);
+        program->setUniform("lightSpecular", l.specular);
+        program->setUniform("lightAttenuation", l.attenuation);
+        program->setUniform("ka", ka.get());
+        program->setUniform("kd", kd.get());
+        program->setUniform("ks", ks.get());
+        program->setUniform("shininess", shininess.get());
+        program->setUniform("cameraOrthographic",
+                            cam.projection == Camera::Projection::Orthographic ? 1 : 0);
+        program->setUniform("eyePosition", cam.eye);
+        program->setUniform("viewDirection", glm::normalize(cam.center - cam.eye));
+        program->setUniform("tfTexelSize", 1.0f / float(kTFResolution));
+    }
 
     entryRT->color().bind(0);
     exitRT->color().bind(1);
     vol->texture().bind(2);
-    tfData->texture().bind(3);
+    tfData->texture(kTFResolution).bind(3);
+    if (grads) grads->texture->bind(4);
 
     target_->activate();
     glDisable(GL_BLEND);

@@ -1,18 +1,22 @@
 #pragma once
+#include <map>
 #include <memory>
+#include <string>
 
 #include "core/datatypes.h"
 #include "core/gl/glbuffer.h"
+#include "core/gradientvolume.h"
 #include "core/processor.h"
 #include "core/properties.h"
 
 namespace lucent {
 
-class Program;
-
 /// Front-to-back direct volume rendering between entry and exit points, with opacity
-/// correction for the sampling rate and early ray termination.
-/// Inports  volume, entry, exit (from EntryExitPoints), tf (transfer function).
+/// correction for the sampling rate, early ray termination and optional Blinn-Phong shading
+/// (docs/shading-model.md). Features a network does not use are compiled out of the shader.
+/// Inports  volume, entry, exit (from EntryExitPoints), tf (transfer function),
+///          gradients (optional, from GradientPrecompute; required when gradient is
+///          "precomputed").
 /// Outport  image: RGBA32F, color premultiplied by alpha; depth of the first contributing
 ///          sample.
 /// Properties:
@@ -22,29 +26,62 @@ class Program;
 ///   ertThreshold  accumulated opacity at which a ray stops (0.5..1, default 0.99; 1 never
 ///                 stops early, exact but slower).
 ///   background    straight RGBA color behind the volume.
-///   camera        the view; link it with EntryExitPoints' camera (used for depth).
+///   camera        the view; link it with EntryExitPoints' camera (depth, view vector).
+///   shading       none | phong (Blinn-Phong). none compiles out gradients and lighting.
+///   ambient, diffuse, specular  switch each term; off compiles it out.
+///   ka, kd, ks    ambient, diffuse, specular reflectance (0..1); the transfer function color
+///                 is the ambient and diffuse material color, specular is white. ks = 0
+///                 compiles the specular term out too.
+///   shininess     Blinn-Phong exponent (0..1000, default 20); 0 makes specular constant.
+///   light         point or directional light with colors and attenuation (link it with
+///                 every lighting processor).
+///   gradient      forward | backward | central | sobel | filteredSobel: estimated per sample
+///                 (1, 3, 6, 18, 64 extra volume fetches); precomputed: one fetch from the
+///                 gradients inport.
+///   gradientSource  data (gradient of the volume) | alpha (of the classified opacity).
 class Raycaster : public Processor {
     LUCENT_PROCESSOR(Raycaster, "Raycaster", "Rendering",
-                     "Front-to-back direct volume rendering with opacity correction")
+                     "Front-to-back direct volume rendering with opacity correction and shading")
 public:
     Raycaster();
     void initialize(ProcessContext& ctx) override;
     void process(ProcessContext& ctx) override;
 
+    /// The feature defines the current properties compile into the shader.
+    std::map<std::string, std::string> shaderDefines() const;
+
     Inport<Volume> volume{"volume", "the volume to render"};
     Inport<RenderTarget> entry{"entry", "entry points"};
     Inport<RenderTarget> exit{"exit", "exit points"};
     Inport<TransferFunction> tf{"tf", "transfer function"};
+    Inport<GradientVolume> gradients{"gradients", "precomputed gradients (optional)", true};
     Outport<RenderTarget> image{"image", "rendered image"};
 
     FloatProperty samplingRate;
     FloatProperty ertThreshold;
     ColorProperty background;
     CameraProperty camera;
+    OptionProperty shading;
+    BoolProperty ambient;
+    BoolProperty diffuse;
+    BoolProperty specular;
+    FloatProperty ka;
+    FloatProperty kd;
+    FloatProperty ks;
+    FloatProperty shininess;
+    LightProperty light;
+    OptionProperty gradient;
+    OptionProperty gradientSource;
 
 private:
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
 };
+
+/// The gradient filters shared by the Raycaster and GradientPrecompute, in the order of
+/// lib/gradients.glsl's GRADIENT_METHOD values.
+std::vector<OptionProperty::Option> gradientFilterOptions();
+/// GRADIENT_FORWARD .. GRADIENT_FILTERED_SOBEL for a filter key.
+std::string gradientMethodDefine(const std::string& key);
 
 }  // namespace lucent

@@ -1,4 +1,10 @@
-// Front-to-back direct volume rendering between entry and exit points.
+// Front-to-back direct volume rendering between entry and exit points, optionally
+// Blinn-Phong shaded (docs/shading-model.md). Feature defines, set by the Raycaster:
+//   SHADING              0 none, 1 Blinn-Phong
+//   GRADIENT_METHOD      GRADIENT_FORWARD .. GRADIENT_FILTERED_SOBEL (lib/gradients.glsl)
+//   GRADIENT_PRECOMPUTED 1: read gradients from the GradientVolume texture
+//   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
+//   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
 #include "lib/sampling.glsl"
 #include "lib/compositing.glsl"
 
@@ -6,6 +12,31 @@ layout(binding = 0) uniform sampler2D entryPoints;
 layout(binding = 1) uniform sampler2D exitPoints;
 layout(binding = 2) uniform sampler3D volume;
 layout(binding = 3) uniform sampler1D transferFunction;
+
+#ifndef SHADING
+#define SHADING 0
+#endif
+#ifndef GRADIENT_PRECOMPUTED
+#define GRADIENT_PRECOMPUTED 0
+#endif
+#ifndef GRADIENT_FROM_ALPHA
+#define GRADIENT_FROM_ALPHA 0
+#endif
+
+#if SHADING
+#if GRADIENT_PRECOMPUTED
+layout(binding = 4) uniform sampler3D gradientVolume;
+uniform float tfTexelSize;  // 1 / lookup-table resolution
+#else
+#if GRADIENT_FROM_ALPHA
+#define GRADIENT_FIELD(t) classify(transferFunction, sampleIntensity(volume, t)).a
+#endif
+#include "lib/gradients.glsl"
+#endif
+#include "lib/shading.glsl"
+uniform mat4 textureToWorld;
+uniform mat3 gradientToWorld;  // M^-T diag(dims): voxel-unit gradient to world space
+#endif
 
 uniform vec3 volumeDims;       // voxels per axis
 uniform float samplingRate;    // samples per voxel length
@@ -17,6 +48,24 @@ in vec2 uv;
 layout(location = 0) out vec4 fragColor;
 
 const int MAX_SAMPLES = 1 << 20;
+
+#if SHADING
+vec3 shade(vec3 c, vec3 p, float intensity) {
+#if GRADIENT_PRECOMPUTED
+    vec3 g = texture(gradientVolume, p).xyz;
+#if GRADIENT_FROM_ALPHA
+    // Chain rule: grad a(s) = a'(s) grad s, a' from the lookup table.
+    float da = (classify(transferFunction, intensity + tfTexelSize).a -
+                classify(transferFunction, intensity - tfTexelSize).a) / (2.0 * tfTexelSize);
+    g *= da;
+#endif
+#else
+    vec3 g = computeGradient(p);
+#endif
+    vec3 x = (textureToWorld * vec4(p, 1.0)).xyz;
+    return shadeBlinnPhong(c, gradientToWorld * g, length(g), x);
+}
+#endif
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
@@ -37,13 +86,17 @@ void main() {
     for (int i = 0; i < n; ++i) {
         // Midpoint rule: sample i sits at the centre of its segment.
         vec3 p = entry.xyz + dir * ((float(i) + 0.5) / float(n));
-        vec4 c = classify(transferFunction, sampleIntensity(volume, p));
+        float intensity = sampleIntensity(volume, p);
+        vec4 c = classify(transferFunction, intensity);
         if (c.a > 0.0) {
             if (!hit) {
                 vec4 clip = textureToClip * vec4(p, 1.0);
                 gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
                 hit = true;
             }
+#if SHADING
+            c.rgb = shade(c.rgb, p, intensity);
+#endif
             compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
             if (acc.a >= ertThreshold) break;
         }

@@ -4,90 +4,11 @@
 
 #include <cmath>
 
-#include "core/evaluator.h"
-#include "core/gl/glcontext.h"
-#include "core/gl/shadermanager.h"
-#include "core/image/image.h"
-#include "core/network.h"
-#include "processors/entryexitpoints.h"
-#include "processors/raycaster.h"
-#include "processors/transferfunctionsource.h"
-#include "processors/volumesource.h"
+#include "tests/e2e/testscene.h"
 
 using namespace lucent;
+using namespace lucent::test;
 
-namespace {
-
-/// Feeds a volume made in the test.
-class VolumeFeed : public Processor {
-    LUCENT_PROCESSOR(VolumeFeed, "VolumeFeed", "Test", "a given volume")
-public:
-    VolumeFeed() { addPort(out); }
-    void process(ProcessContext&) override { out.setData(volume); }
-    Outport<Volume> out{"volume"};
-    std::shared_ptr<Volume> volume;
-};
-
-class ImageGrab : public Processor {
-    LUCENT_PROCESSOR(ImageGrab, "ImageGrab", "Test", "reads its input back")
-public:
-    ImageGrab() { addPort(in); }
-    bool isSink() const override { return true; }
-    void process(ProcessContext&) override { image = in.data()->readImage(); }
-    Inport<RenderTarget> in{"in"};
-    Image image;
-};
-
-template <class T> T& add(Network& n, const std::string& name) {
-    return static_cast<T&>(n.addProcessor(std::make_unique<T>(), name));
-}
-
-struct Scene {
-    std::unique_ptr<GLContext> gl = GLContext::create(GLBackend::OSMesa);
-    ShaderManager shaders;
-    std::unique_ptr<Network> net = std::make_unique<Network>();
-    Processor* source = nullptr;
-    TransferFunctionSource* tf;
-    EntryExitPoints* eep;
-    Raycaster* rc;
-    ImageGrab* grab;
-    std::unique_ptr<Evaluator> ev;
-
-    explicit Scene(std::unique_ptr<Processor> src) {
-        source = &net->addProcessor(std::move(src), "source");
-        tf = &add<TransferFunctionSource>(*net, "tf");
-        eep = &add<EntryExitPoints>(*net, "eep");
-        rc = &add<Raycaster>(*net, "raycaster");
-        grab = &add<ImageGrab>(*net, "grab");
-        net->connect(*source->outport("volume"), eep->volume);
-        net->connect(*source->outport("volume"), rc->volume);
-        net->connect(tf->tf, rc->tf);
-        net->connect(eep->entry, rc->entry);
-        net->connect(eep->exit, rc->exit);
-        net->connect(rc->image, grab->in);
-        net->link(eep->camera, rc->camera);
-        ev = std::make_unique<Evaluator>(*net, gl.get(), &shaders);
-    }
-    ~Scene() {
-        ev.reset();
-        net.reset();
-        shaders.clear();
-    }
-    EvaluationReport run() {
-        auto rep = ev->evaluate();
-        EXPECT_TRUE(rep.ok()) << (rep.errors.empty() ? "" : rep.errors.front());
-        return rep;
-    }
-};
-
-std::unique_ptr<VolumeFeed> constantVolume(int n, std::uint8_t value) {
-    auto feed = std::make_unique<VolumeFeed>();
-    feed->volume = std::make_shared<Volume>(glm::ivec3(n), VoxelType::UInt8);
-    std::fill_n(feed->volume->as<std::uint8_t>(), feed->volume->voxelCount(), value);
-    return feed;
-}
-
-}  // namespace
 
 // A constant medium of opacity a per voxel length: after L voxels A = 1 - (1 - a)^L
 // (Beer-Lambert), whatever the sampling rate, thanks to opacity correction.

@@ -1,0 +1,46 @@
+#include "processors/gradientprecompute.h"
+
+#include "core/gl/shadermanager.h"
+#include "core/scene.h"
+#include "processors/raycaster.h"
+
+namespace lucent {
+
+GradientPrecompute::GradientPrecompute()
+    : method("method", "Method", "Gradient estimator", gradientFilterOptions(), "sobel",
+             InvalidationLevel::InvalidProgram),
+      format("format", "Format", "Storage precision",
+             {{"float16", "16-bit float"}, {"float32", "32-bit float"}}, "float16",
+             InvalidationLevel::InvalidResult) {
+    addPort(volume);
+    addPort(gradients);
+    addProperty(method);
+    addProperty(format);
+}
+
+void GradientPrecompute::process(ProcessContext& ctx) {
+    auto vol = volume.data();
+    const bool half = format.get() == "float16";
+    const GLenum internal = half ? GL_RGBA16F : GL_RGBA32F;
+    auto program = ctx.shaders->program(
+        {"", "", "gradientprecompute.comp",
+         {{"GRADIENT_METHOD", gradientMethodDefine(method.get())},
+          {"GRADIENT_FORMAT", half ? "rgba16f" : "rgba32f"}}});
+    auto out = std::make_shared<GradientVolume>();
+    out->dims = vol->dims();
+    out->method = method.get();
+    out->texture = std::make_shared<Texture3D>(vol->dims(), internal, GL_RGBA, GL_FLOAT, nullptr);
+
+    glm::vec3 dims(vol->dims());
+    program->setUniform("dims", vol->dims());
+    program->setUniform("voxelStep", 1.0f / dims);
+    program->setUniform("volumeToTF", volumeTextureToTF(*vol));
+    vol->texture().bind(2);
+    glBindImageTexture(0, out->texture->id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, internal);
+    program->dispatch((vol->dims().x + 7) / 8, (vol->dims().y + 7) / 8, (vol->dims().z + 3) / 4);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, internal);
+    gradients.setData(std::move(out));
+}
+
+}  // namespace lucent

@@ -1,0 +1,31 @@
+#pragma once
+#include "core/datatypes.h"
+#include "core/gradientvolume.h"
+#include "core/processor.h"
+#include "core/properties.h"
+
+namespace lucent {
+
+/// Computes the gradient of the volume's transfer-function coordinate at every voxel centre
+/// (a compute shader running the raycaster's own estimators), once per volume and method:
+/// a camera, light or transfer-function change does not re-run it.
+/// Inport   volume.
+/// Outport  gradients: RGBA16F/RGBA32F 3D texture, xyz = gradient in voxel units, w = length.
+/// Properties:
+///   method  forward | backward | central | sobel | filteredSobel (default sobel): the
+///           filter's cost is paid once here instead of per sample.
+///   format  float16 (8 bytes per voxel, default) | float32 (16 bytes per voxel).
+class GradientPrecompute : public Processor {
+    LUCENT_PROCESSOR(GradientPrecompute, "GradientPrecompute", "Volume Processing",
+                     "Precomputes per-voxel gradients for raycasters")
+public:
+    GradientPrecompute();
+    void process(ProcessContext& ctx) override;
+
+    Inport<Volume> volume{"volume", "the volume"};
+    Outport<GradientVolume> gradients{"gradients", "per-voxel gradients"};
+    OptionProperty method;
+    OptionProperty format;
+};
+
+}  // namespace lucent

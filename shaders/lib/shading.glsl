@@ -1,0 +1,62 @@
+// Blinn-Phong shading with distance attenuation (docs/shading-model.md). Terms are compiled
+// in by SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (0 or 1).
+#pragma once
+
+#ifndef SHADE_AMBIENT
+#define SHADE_AMBIENT 1
+#endif
+#ifndef SHADE_DIFFUSE
+#define SHADE_DIFFUSE 1
+#endif
+#ifndef SHADE_SPECULAR
+#define SHADE_SPECULAR 1
+#endif
+
+uniform int lightType;          // 0 point, 1 directional
+uniform vec3 lightPosition;     // world position, or direction towards the light
+uniform vec3 lightAmbient;
+uniform vec3 lightDiffuse;
+uniform vec3 lightSpecular;
+uniform vec3 lightAttenuation;  // constant, linear, quadratic
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+uniform int cameraOrthographic;
+uniform vec3 eyePosition;
+uniform vec3 viewDirection;     // orthographic cameras: the direction rays travel
+
+const float ZERO_GRADIENT = 1e-6;
+
+// x^s with x^0 = 1 for every x, including 0 (pow(0, 0) is undefined in GLSL).
+float safePow(float x, float s) { return s == 0.0 ? 1.0 : pow(max(x, 0.0), s); }
+
+// c: transfer-function color; gradWorld: world-space gradient (pointing to higher values);
+// gradLength: gradient length in voxel units; x: world position of the sample.
+vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x) {
+    vec3 color = vec3(0.0);
+#if SHADE_AMBIENT
+    color += ka * c * lightAmbient;
+#endif
+    if (gradLength < ZERO_GRADIENT) return color;  // no surface: ambient only
+    vec3 V = cameraOrthographic != 0 ? -viewDirection : normalize(eyePosition - x);
+    vec3 N = -normalize(gradWorld);
+    if (dot(N, V) < 0.0) N = -N;  // two-sided: boundaries are lit from either side
+    vec3 toLight = lightType == 0 ? lightPosition - x : lightPosition;
+    float toLightLength = length(toLight);
+    vec3 L = toLightLength > 1e-12 ? toLight / toLightLength : N;  // light at the sample
+    float att = 1.0;
+    if (lightType == 0) {
+        float d = toLightLength;
+        att = 1.0 / (lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d);
+    }
+#if SHADE_DIFFUSE
+    color += att * kd * c * lightDiffuse * max(dot(N, L), 0.0);
+#endif
+#if SHADE_SPECULAR
+    vec3 h = V + L;
+    vec3 H = length(h) < 1e-6 ? N : normalize(h);
+    color += att * ks * lightSpecular * safePow(dot(N, H), shininess);
+#endif
+    return color;
+}

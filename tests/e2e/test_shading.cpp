@@ -1,0 +1,184 @@
+// Blinn-Phong and the gradient estimators on the GPU, against closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/gl/gltexture.h"
+#include "core/io/volumeio.h"
+#include "processors/gradientprecompute.h"
+#include "tests/e2e/testscene.h"
+
+using namespace lucent;
+using namespace lucent::test;
+
+namespace {
+
+/// Values rise along +z: every estimator gives a gradient along z, whatever the rounding.
+std::unique_ptr<VolumeFeed> rampZ(int n) {
+    auto feed = std::make_unique<VolumeFeed>();
+    feed->volume = std::make_shared<Volume>(glm::ivec3(n), VoxelType::UInt8);
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) feed->volume->setVoxel(i, j, k, (k + 0.5) / n * 255.0);
+    return feed;
+}
+
+void lookDownZ(Scene& s) {
+    s.eep->camera.fromString("eye=0 0 5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2.5");
+}
+
+}  // namespace
+
+// An opaque iso-layer facing the camera, lit by a directional light from the camera:
+// N.L = N.H = 1, so the pixel is ka c Ia + kd c Id + ks Is exactly, for every estimator.
+TEST(ShadingTest, HeadOnBlinnPhongIsExactForEveryGradientMethod) {
+    Scene s(rampZ(32));
+    s.net->setImageSize({17, 17});
+    lookDownZ(s);
+    // The color stays constant across the opacity edge: a sample that lands in the edge
+    // composites the same color, so the pixel is exactly the shaded color.
+    s.tf->keys.fromString("0 1 0.5 0.25 1; 0.6 1 0.5 0.25 1; 0.6001 1 0.5 0.25 0; 1 1 0.5 0.25 0");
+    s.rc->ertThreshold.set(1.0f);
+    s.rc->shading.set("phong");
+    s.rc->light.fromString("type=directional;position=0 0 1;ambient=0.2 0.2 0.2;"
+                           "diffuse=0.5 0.5 0.5;specular=0.3 0.3 0.3");
+    const glm::vec3 expected(0.2f + 0.5f + 0.3f, 0.1f + 0.25f + 0.3f, 0.05f + 0.125f + 0.3f);
+    for (const char* m : {"forward", "backward", "central", "sobel", "filteredSobel"}) {
+        s.rc->gradient.set(m);
+        s.run();
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(s.grab->image.at(8, 8, c), expected[c], 2e-5) << m << " channel " << c;
+    }
+    // Switching terms off compiles them out and removes exactly their share.
+    s.rc->specular.set(false);
+    s.run();
+    EXPECT_NEAR(s.grab->image.at(8, 8, 0), 0.7f, 2e-5);
+    s.rc->specular.set(true);
+    s.rc->ks.set(0.0f);
+    EXPECT_EQ(s.rc->shaderDefines().at("SHADE_SPECULAR"), "0");
+    s.run();
+    EXPECT_NEAR(s.grab->image.at(8, 8, 1), 0.35f, 2e-5);
+}
+
+TEST(ShadingTest, ZeroGradientsShadeAmbientOnlyWithoutNaN) {
+    Scene s(constantVolume(16, 128));
+    s.net->setImageSize({9, 9});
+    lookDownZ(s);
+    s.tf->keys.fromString("0 1 1 1 0.1; 1 1 1 1 0.1");
+    s.rc->ertThreshold.set(1.0f);
+    s.rc->shading.set("phong");
+    s.rc->shininess.set(0.0f);
+    s.rc->light.fromString("ambient=0.25 0.5 1");
+    for (const char* m : {"central", "sobel"}) {
+        s.rc->gradient.set(m);
+        s.run();
+        const double a = 1.0 - std::pow(0.9, 16.0);
+        EXPECT_NEAR(s.grab->image.at(4, 4, 0), a * 0.25, 2e-5) << m;
+        EXPECT_NEAR(s.grab->image.at(4, 4, 2), a * 1.0, 2e-5) << m;
+        for (float v : s.grab->image.pixels) ASSERT_TRUE(std::isfinite(v));
+    }
+}
+
+TEST(ShadingTest, UnshadedNetworksCompileNoGradientCode) {
+    Raycaster rc;
+    EXPECT_TRUE(rc.shaderDefines().empty());
+    ShaderManager shaders;
+    std::string src = shaders.preprocess("raycaster.frag", rc.shaderDefines());
+    EXPECT_NE(src.find("#if SHADING"), std::string::npos);
+    rc.shading.set("phong");
+    rc.gradient.set("precomputed");
+    auto d = rc.shaderDefines();
+    EXPECT_EQ(d.at("GRADIENT_PRECOMPUTED"), "1");
+    EXPECT_EQ(d.count("GRADIENT_METHOD"), 0u);
+}
+
+TEST(ShadingTest, PrecomputedGradientsMatchOnTheFlyAndAreReusedAcrossCameraMoves) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set("marschner-lobb");
+    src->size.set(24);
+    Scene s(std::move(src));
+    s.net->setImageSize({48, 48});
+    auto& pre = add<GradientPrecompute>(*s.net, "gradients");
+    s.net->connect(*s.source->outport("volume"), pre.volume);
+    s.net->connect(pre.gradients, s.rc->gradients);
+    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
+    s.rc->shading.set("phong");
+    s.rc->ertThreshold.set(1.0f);
+    pre.format.set("float32");
+    pre.method.set("central");
+    s.rc->gradient.set("central");
+    auto rep = s.run();
+    EXPECT_TRUE(rep.find("gradients")->ran) << "connected, so scheduled";
+    Image onTheFly = s.grab->image;
+    s.rc->gradient.set("precomputed");
+    rep = s.run();
+    EXPECT_FALSE(rep.find("gradients")->ran) << "a raycaster change must not recompute gradients";
+    // Trilinear interpolation of per-voxel gradients is not the gradient at the sample, so the
+    // images differ slightly; both are the same shading of nearly the same normals.
+    double sq = 0.0;
+    for (std::size_t i = 0; i < onTheFly.pixels.size(); ++i)
+        sq += std::pow(onTheFly.pixels[i] - s.grab->image.pixels[i], 2.0);
+    EXPECT_LT(std::sqrt(sq / double(onTheFly.pixels.size())), 0.03);
+
+    Camera c = s.eep->camera.get();
+    c.orbit(20.0f);
+    s.eep->camera.set(c);
+    rep = s.run();
+    EXPECT_FALSE(rep.find("gradients")->ran) << "a camera move must not recompute gradients";
+    s.rc->light.fromString("position=0 3 0");
+    rep = s.run();
+    EXPECT_FALSE(rep.find("gradients")->ran) << "nor must a light change";
+    pre.method.set("sobel");
+    rep = s.run();
+    EXPECT_TRUE(rep.find("gradients")->ran);
+}
+
+// Mean angle between each estimator's gradient (computed on the GPU at voxel centres) and the
+// analytic gradient of Marschner-Lobb: central and Sobel beat one-sided differences.
+TEST(ShadingTest, GradientAngularErrorOnMarschnerLobb) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders;
+    std::map<std::string, double> err;
+    {
+        Network net;
+        auto& src = add<VolumeSource>(net, "source");
+        src.generator.set("marschner-lobb");
+        // 96^3 resolves Marschner-Lobb's rings with 8 voxels per period; much below that,
+        // smoothing filters erase them and every estimator's direction is off.
+        src.size.set(96);
+        src.voxelType.set("float32");
+        auto& pre = add<GradientPrecompute>(net, "gradients");
+        pre.format.set("float32");
+        net.connect(src.volume, pre.volume);
+        Evaluator ev(net, gl.get(), &shaders);
+        for (const char* m : {"forward", "backward", "central", "sobel", "filteredSobel"}) {
+            pre.method.set(m);
+            auto rep = ev.evaluate({&pre});
+            ASSERT_TRUE(rep.ok()) << rep.errors.front();
+            auto g = pre.gradients.data()->texture->readFloats(4);
+            glm::ivec3 d = src.volume.data()->dims();
+            double sum = 0.0;
+            int count = 0;
+            // Skip the border, where clamping at the edge distorts every estimator.
+            for (int k = 3; k < d.z - 3; ++k)
+                for (int j = 3; j < d.y - 3; ++j)
+                    for (int i = 3; i < d.x - 3; ++i) {
+                        glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / glm::dvec3(d);
+                        glm::dvec3 exact = proceduralGradient("marschner-lobb", p);
+                        std::size_t idx = (std::size_t(k) * d.y + j) * d.x + i;
+                        glm::dvec3 est(g[idx * 4], g[idx * 4 + 1], g[idx * 4 + 2]);
+                        if (glm::length(exact) < 1e-3 || glm::length(est) < 1e-9) continue;
+                        double c = glm::dot(glm::normalize(exact), glm::normalize(est));
+                        sum += std::acos(std::clamp(c, -1.0, 1.0));
+                        ++count;
+                    }
+            err[m] = sum / count * 180.0 / M_PI;
+        }
+    }
+    shaders.clear();
+    for (auto& [m, e] : err) std::printf("mean angular error %-14s %.3f deg\n", m.c_str(), e);
+    EXPECT_LT(err["central"], err["forward"]);
+    EXPECT_LT(err["central"], err["backward"]);
+    EXPECT_LT(err["sobel"], err["forward"]);
+    EXPECT_LT(err["filteredSobel"], err["forward"]);
+}
