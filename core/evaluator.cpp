@@ -185,6 +185,7 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
                 if (!dbg.empty()) report.errors.push_back(p->label() + ": GL debug: " + dbg);
             }
             run.ran = true;
+            run.stats = std::move(ctx.stats);
             p->setValid();
             for (auto* in : p->inports()) in->markConsumed();
             if (ctx.outputsChanged)

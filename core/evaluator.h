@@ -2,6 +2,7 @@
 // The evaluator: schedules the processors that the sinks need in topological order, runs
 // only those that are invalid or whose inputs changed, and measures each.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct ProcessorRun {
     double cpuMs = 0.0;  // wall time of process(), GL finished
     double gpuMs = 0.0;  // GL_TIME_ELAPSED of process(); NaN when the driver gave nonsense
     std::int64_t gpuBytes = 0;  // GPU memory held by resources it allocated so far
+    std::map<std::string, double> stats;  // ProcessContext::stats of this run
 };
 
 struct EvaluationReport {

@@ -38,6 +38,9 @@ struct ProcessContext {
     bool outputsChanged = true;
     /// Sinks append every file they wrote; the evaluator reports them.
     std::vector<std::filesystem::path> writtenFiles;
+    /// Counters a processor measured while it ran ("samples": volume samples taken, ...);
+    /// reported per processor by the evaluator and `lucent run --json`.
+    std::map<std::string, double> stats;
 };
 
 /// Declares the static metadata of a processor class:

@@ -58,7 +58,10 @@ Raycaster::Raycaster()
                InvalidationLevel::InvalidProgram),
       gradientSource("gradientSource", "Gradient of", "data or classified opacity",
                      {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
-                     InvalidationLevel::InvalidProgram) {
+                     InvalidationLevel::InvalidProgram),
+      countSamples("countSamples", "Count samples",
+                   "Report the number of volume samples taken (statistic 'samples')", false,
+                   InvalidationLevel::InvalidProgram) {
     addPort(volume);
     addPort(entry);
     addPort(exit);
@@ -67,7 +70,8 @@ Raycaster::Raycaster()
     addPort(image);
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
-             &specular, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource})
+             &specular, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
+             &countSamples})
         addProperty(*p);
 }
 
@@ -75,6 +79,7 @@ void Raycaster::initialize(ProcessContext&) { empty_ = std::make_unique<VertexAr
 
 std::map<std::string, std::string> Raycaster::shaderDefines() const {
     std::map<std::string, std::string> d;
+    if (countSamples.get()) d["COUNT_SAMPLES"] = "1";
     if (shading.get() == "none") return d;  // no gradient or lighting code at all
     d["SHADING"] = "1";
     d["SHADE_AMBIENT"] = ambient.get() ? "1" : "0";
@@ -150,6 +155,12 @@ void Raycaster::process(ProcessContext& ctx) {
     vol->texture().bind(2);
     tfData->texture(kTFResolution).bind(3);
     if (grads) grads->texture->bind(4);
+    if (countSamples.get()) {
+        if (!sampleCounter_) sampleCounter_ = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
+        const std::uint32_t zero[2] = {0, 0};
+        sampleCounter_->setData(sizeof zero, zero, GL_DYNAMIC_READ);
+        sampleCounter_->bindBase(0);
+    }
 
     target_->activate();
     glDisable(GL_BLEND);
@@ -164,6 +175,13 @@ void Raycaster::process(ProcessContext& ctx) {
     glDisable(GL_DEPTH_TEST);
     VertexArray::unbind();
     RenderTarget::deactivate();
+    if (countSamples.get()) {
+        // A 64-bit count in two 32-bit words: low word, carries into the high word.
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        std::uint32_t words[2] = {0, 0};
+        glGetNamedBufferSubData(sampleCounter_->id(), 0, sizeof words, words);
+        ctx.stats["samples"] = double(words[0]) + double(words[1]) * 4294967296.0;
+    }
     image.setData(target_);
 }
 

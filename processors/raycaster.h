@@ -39,6 +39,9 @@ namespace lucent {
 ///                 (1, 3, 6, 18, 64 extra volume fetches); precomputed: one fetch from the
 ///                 gradients inport.
 ///   gradientSource  data (gradient of the volume) | alpha (of the classified opacity).
+///   countSamples  count the volume samples taken (one atomic add per ray) and report them
+///                 as the "samples" statistic, for samples-per-second figures; off by
+///                 default, and compiled out when off.
 class Raycaster : public Processor {
     LUCENT_PROCESSOR(Raycaster, "Raycaster", "Rendering",
                      "Front-to-back direct volume rendering with opacity correction and shading")
@@ -72,8 +75,10 @@ public:
     LightProperty light;
     OptionProperty gradient;
     OptionProperty gradientSource;
+    BoolProperty countSamples;
 
 private:
+    std::unique_ptr<Buffer> sampleCounter_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
 };

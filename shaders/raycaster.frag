@@ -5,6 +5,7 @@
 //   GRADIENT_PRECOMPUTED 1: read gradients from the GradientVolume texture
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
 //   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
+//   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
 #include "lib/sampling.glsl"
 #include "lib/compositing.glsl"
 
@@ -49,6 +50,14 @@ layout(location = 0) out vec4 fragColor;
 
 const int MAX_SAMPLES = 1 << 20;
 
+#ifdef COUNT_SAMPLES
+layout(std430, binding = 0) buffer SampleCounter { uint samplesLow; uint samplesHigh; };
+void countSamples(uint n) {
+    uint before = atomicAdd(samplesLow, n);
+    if (before + n < before) atomicAdd(samplesHigh, 1u);  // the low word wrapped
+}
+#endif
+
 #if SHADING
 vec3 shade(vec3 c, vec3 p, float intensity) {
 #if GRADIENT_PRECOMPUTED
@@ -83,6 +92,7 @@ void main() {
 
     vec4 acc = vec4(0.0);
     bool hit = false;
+    int taken = n;
     for (int i = 0; i < n; ++i) {
         // Midpoint rule: sample i sits at the centre of its segment.
         vec3 p = entry.xyz + dir * ((float(i) + 0.5) / float(n));
@@ -98,8 +108,14 @@ void main() {
             c.rgb = shade(c.rgb, p, intensity);
 #endif
             compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
-            if (acc.a >= ertThreshold) break;
+            if (acc.a >= ertThreshold) {
+                taken = i + 1;
+                break;
+            }
         }
     }
+#ifdef COUNT_SAMPLES
+    countSamples(uint(taken));
+#endif
     fragColor = overBackground(acc, background);
 }

@@ -77,7 +77,8 @@ const char* kRunHelp =
     "  --orbit DEGREES        turn the cameras by this angle before each frame after the first\n"
     "  --timing               print per-processor CPU and GPU times\n"
     "  --json                 print one JSON object: outputs, processors (name, type, runs,\n"
-    "                         cpu_ms, gpu_ms, gpu_bytes), frame_ms_median, frames, errors\n"
+    "                         cpu_ms, gpu_ms, gpu_bytes, stats), frame_ms_median, frames,\n"
+    "                         errors (times and stats are medians over the runs)\n"
     "  --plugin-dir DIR       also load plugins from DIR (repeatable)\n";
 
 }  // namespace
@@ -146,6 +147,7 @@ int runCommand(Args& args) {
         int runs = 0;
         std::vector<double> cpu, gpu;
         std::int64_t gpuBytes = 0;
+        std::map<std::string, std::vector<double>> stats;
     };
     std::map<Processor*, Stats> stats;
     std::vector<double> frameMs;
@@ -169,6 +171,7 @@ int runCommand(Args& args) {
             ++s.runs;
             s.cpu.push_back(r.cpuMs);
             if (std::isfinite(r.gpuMs)) s.gpu.push_back(r.gpuMs);
+            for (auto& [k, v] : r.stats) s.stats[k].push_back(v);
         }
     }
 
@@ -194,6 +197,11 @@ int runCommand(Args& args) {
             w.key("cpu_ms").value(median(s.cpu));
             w.key("gpu_ms").value(median(s.gpu));
             w.key("gpu_bytes").value(static_cast<long long>(s.gpuBytes));
+            if (!s.stats.empty()) {
+                w.key("stats").beginObject();
+                for (auto& [k, v] : s.stats) w.key(k).value(median(v));
+                w.endObject();
+            }
             w.endObject();
         }
         w.endArray();
@@ -209,9 +217,15 @@ int runCommand(Args& args) {
                         "gpu_ms");
             for (auto& p : net->processors()) {
                 Stats& s = stats[p.get()];
-                std::printf("%-20s %-18s %5d %10s %10s\n", p->name().c_str(),
+                std::printf("%-20s %-18s %5d %10s %10s", p->name().c_str(),
                             p->info().type.c_str(), s.runs, fixed(median(s.cpu)).c_str(),
                             fixed(median(s.gpu)).c_str());
+                auto samples = s.stats.find("samples");
+                if (samples != s.stats.end() && median(s.cpu) > 0.0) {
+                    double n = median(samples->second);
+                    std::printf("  %.0f samples, %.1f M samples/s", n, n / median(s.cpu) / 1e3);
+                }
+                std::printf("\n");
             }
             std::printf("frame median: %s ms over %d frame(s)\n", fixed(median(frameMs)).c_str(),
                         frames);

@@ -74,3 +74,21 @@ TEST(RaycasterTest, EmptyTransferFunctionGivesTheBackground) {
             ASSERT_EQ(s.grab->image.at(x, y, 2), 0.75f);
         }
 }
+
+TEST(RaycasterTest, CountsTheSamplesItTakes) {
+    Scene s(constantVolume(16, 128));
+    s.net->setImageSize({8, 8});
+    s.tf->keys.fromString("0 1 1 1 0.1; 1 1 1 1 0.1");
+    s.eep->camera.fromString("eye=0 0 5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2");
+    s.rc->countSamples.set(true);
+    s.rc->ertThreshold.set(1.0f);
+    auto rep = s.run();
+    // Every ray crosses 16 voxels at 2 samples per voxel.
+    EXPECT_EQ(rep.find("raycaster")->stats.at("samples"), 64.0 * 32.0);
+    // With early termination a ray stops at the sample that reaches the threshold:
+    // 1 - 0.9^(k/2) >= 0.5 first at k = 14 samples.
+    s.rc->ertThreshold.set(0.5f);
+    rep = s.run();
+    EXPECT_EQ(rep.find("raycaster")->stats.at("samples"), 64.0 * 14.0);
+    EXPECT_NE(s.rc->shaderDefines().count("COUNT_SAMPLES"), 0u);
+}
