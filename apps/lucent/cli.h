@@ -65,5 +65,6 @@ int validateCommand(Args& args);
 int listCommand(Args& args);
 int infoCommand(Args& args);
 int compareCommand(Args& args);
+int sweepCommand(Args& args);
 
 }  // namespace lucent::cli
