@@ -11,7 +11,7 @@ bool contains(const std::string& s, const std::string& what) { return s.find(wha
 }  // namespace
 
 TEST(CliTest, HelpOnEveryCommand) {
-    for (const char* c : {"run", "validate", "list", "info"}) {
+    for (const char* c : {"run", "validate", "list", "info", "compare", "sweep"}) {
         auto r = runLucent(std::string(c) + " --help");
         EXPECT_EQ(r.exitCode, 0) << c;
         EXPECT_TRUE(contains(r.out, std::string("usage: lucent ") + c)) << r.out;
