@@ -15,10 +15,13 @@ target_compile_definitions(lucent_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIM
   PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
           LUCENT_BUILD_PLUGIN_DIR="${LUCENT_PLUGIN_OUTPUT_DIR}"
           LUCENT_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
-# Link order matters: libOSMesa before GLEW and libGL, or libGL's gl* symbols hide OSMesa's
-# (see shared/STACK.md).
+# Link order matters: direct gl* calls must bind to libOSMesa, never to glvnd's libOpenGL/libGL
+# dispatch stubs, which do nothing while an OSMesa context is current (shared/STACK.md). So
+# every consumer gets libOSMesa as a direct dependency ahead of everything GL (no --as-needed
+# dropping it), and nothing links libOpenGL directly: GLEW pulls in glvnd one level deeper.
 target_link_libraries(lucent_core
-  PUBLIC glm::glm PkgConfig::OSMESA GLEW::GLEW OpenGL::EGL OpenGL::GL
+  PUBLIC glm::glm "-Wl,--push-state,--no-as-needed" PkgConfig::OSMESA "-Wl,--pop-state"
+         GLEW::GLEW OpenGL::EGL
   PRIVATE tinyxml2::tinyxml2 lucent_nifti ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(lucent_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 

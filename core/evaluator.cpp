@@ -181,8 +181,8 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
             if (gl_) {
                 std::string err = gl_->checkErrors();
                 std::string dbg = gl_->takeDebugMessages();
-                if (!err.empty()) report.errors.push_back(p->label() + ": " + err);
-                if (!dbg.empty()) report.errors.push_back(p->label() + ": GL debug: " + dbg);
+                if (!err.empty()) report.errors.push_back(err);  // names the processor already
+                if (!dbg.empty()) report.errors.push_back(dbg);  // each message names the processor
             }
             run.ran = true;
             run.stats = std::move(ctx.stats);

@@ -9,6 +9,7 @@
 #include <tinyxml2.h>
 
 #include "core/error.h"
+#include "core/gl/glcontext.h"
 #include "core/gl/gltexture.h"
 #include "core/strutil.h"
 
@@ -18,11 +19,17 @@ TransferFunction::TransferFunction()
     : keys_{{0.0f, glm::vec4(0.0f)}, {1.0f, glm::vec4(1.0f)}} {}
 
 TransferFunction::TransferFunction(std::vector<TFKey> keys) { setKeys(std::move(keys)); }
-TransferFunction::~TransferFunction() = default;
+TransferFunction::~TransferFunction() {
+    // Not deleted under another context, where the name may belong to someone else.
+    if (texture_ && texture_.use_count() == 1 && textureContext_ != GLContext::currentSerial())
+        texture_->abandon();
+}
 TransferFunction::TransferFunction(const TransferFunction& o) : keys_(o.keys_) {}
 TransferFunction& TransferFunction::operator=(const TransferFunction& o) {
     if (this != &o) {
         keys_ = o.keys_;
+        if (texture_ && texture_.use_count() == 1 && textureContext_ != GLContext::currentSerial())
+            texture_->abandon();
         texture_.reset();
     }
     return *this;
@@ -41,6 +48,8 @@ void TransferFunction::setKeys(std::vector<TFKey> keys) {
     }
     std::stable_sort(keys.begin(), keys.end(), [](auto& a, auto& b) { return a.x < b.x; });
     keys_ = std::move(keys);
+    if (texture_ && texture_.use_count() == 1 && textureContext_ != GLContext::currentSerial())
+        texture_->abandon();
     texture_.reset();
 }
 
@@ -58,6 +67,10 @@ glm::dvec4 TransferFunction::sample(double x) const {
 }
 
 const Texture1D& TransferFunction::texture(int resolution) const {
+    if (texture_ && textureContext_ != GLContext::currentSerial()) {
+        texture_->abandon();
+        texture_.reset();
+    }
     if (!texture_ || texture_->width() != resolution) {
         std::vector<float> lut(static_cast<std::size_t>(resolution) * 4);
         for (int i = 0; i < resolution; ++i) {
@@ -68,6 +81,7 @@ const Texture1D& TransferFunction::texture(int resolution) const {
         auto tex = std::make_shared<Texture1D>(resolution, GL_RGBA32F);
         tex->upload(GL_RGBA, GL_FLOAT, lut.data());
         texture_ = std::move(tex);
+        textureContext_ = GLContext::currentSerial();
     }
     return *texture_;
 }

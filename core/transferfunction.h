@@ -1,5 +1,6 @@
 #pragma once
 // A 1D transfer function: RGBA keys over normalized intensity [0,1], linearly interpolated.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ public:
 private:
     std::vector<TFKey> keys_;
     mutable std::shared_ptr<Texture1D> texture_;
+    mutable std::uint64_t textureContext_ = 0;  // GLContext::serial() it was made under
 };
 
 /// "x r g b a; x r g b a; ..." with shortest round-trip numbers.

@@ -1,5 +1,7 @@
 #include "core/volume.h"
 
+#include "core/gl/glcontext.h"
+
 #include <GL/glew.h>
 
 #include <algorithm>
@@ -83,7 +85,10 @@ Volume::Volume(glm::ivec3 dims, VoxelType type, glm::vec3 spacing)
     data_.resize(checkedVoxelCount(dims) * voxelTypeSize(type));
 }
 
-Volume::~Volume() = default;
+Volume::~Volume() {
+    // A texture made under another (possibly destroyed) context must not be deleted here.
+    if (texture_ && textureContext_ != GLContext::currentSerial()) texture_->abandon();
+}
 
 glm::mat4 Volume::textureToWorld() const {
     // Texture coordinate t = (i + 0.5) / dims at voxel i, whose centre is at i * spacing:
@@ -176,7 +181,12 @@ glm::dvec2 Volume::textureDataRange() const { return dataRange() / textureValueS
 
 const Texture3D& Volume::texture() const {
     std::lock_guard<std::mutex> lock(textureMutex_);
-    if (texture_) return *texture_;
+    if (texture_ && textureContext_ == GLContext::currentSerial()) return *texture_;
+    if (texture_) {
+        // Made under another context: its name means nothing (or something else) here.
+        texture_->abandon();
+        texture_.reset();
+    }
     GLenum internalFormat = GL_R8, type = GL_UNSIGNED_BYTE;
     switch (type_) {
         case VoxelType::UInt8: internalFormat = GL_R8; type = GL_UNSIGNED_BYTE; break;
@@ -196,6 +206,7 @@ const Texture3D& Volume::texture() const {
     }
     // Texture3D sets GL_UNPACK_ALIGNMENT 1 itself, so odd row lengths upload correctly.
     texture_ = std::make_unique<Texture3D>(dims_, internalFormat, GL_RED, type, pixels);
+    textureContext_ = GLContext::currentSerial();
     return *texture_;
 }
 

@@ -96,6 +96,7 @@ private:
     mutable std::size_t nonFinite_ = 0;
     mutable std::mutex textureMutex_;
     mutable std::unique_ptr<Texture3D> texture_;
+    mutable std::uint64_t textureContext_ = 0;  // GLContext::serial() it was made under
 
     void computeStatistics() const;
 };

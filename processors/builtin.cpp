@@ -5,6 +5,7 @@
 #include "processors/gradientprecompute.h"
 #include "processors/imagewriter.h"
 #include "processors/raycaster.h"
+#include "processors/referenceraycaster.h"
 #include "processors/transferfunctionsource.h"
 #include "processors/volumesource.h"
 
@@ -15,6 +16,7 @@ void registerBuiltinProcessors(ProcessorRegistry& r) {
     r.add<TransferFunctionSource>();
     r.add<EntryExitPoints>();
     r.add<Raycaster>();
+    r.add<ReferenceRaycaster>();
     r.add<GradientPrecompute>();
     r.add<ImageWriter>();
 }

@@ -1,6 +1,7 @@
 #include "processors/entryexitpoints.h"
 
 #include <array>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/gl/shadermanager.h"
@@ -60,7 +61,23 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     auto boxProgram = ctx.shaders->program({"entryexit.vert", "entryexit.frag", "", {}});
     auto nearProgram = ctx.shaders->program({"fullscreen.vert", "nearplane.frag", "", {}});
     boxProgram->setUniform("textureToClip", textureToClip);
-    nearProgram->setUniform("clipToTexture", glm::inverse(textureToClip));
+    {
+        const Camera& cam = camera.get();
+        glm::vec3 fwd = glm::normalize(cam.center - cam.eye);
+        glm::vec3 right = glm::normalize(glm::cross(fwd, cam.up));
+        glm::vec3 up = glm::cross(right, fwd);
+        float aspect = float(size.x) / float(size.y);
+        bool ortho = cam.projection == Camera::Projection::Orthographic;
+        float h = ortho ? 0.5f * cam.orthoHeight : std::tan(glm::radians(cam.fovy) * 0.5f);
+        nearProgram->setUniform("worldToTexture", glm::inverse(frame.textureToWorld));
+        nearProgram->setUniform("eye", cam.eye);
+        nearProgram->setUniform("right", right);
+        nearProgram->setUniform("up", up);
+        nearProgram->setUniform("forward", fwd);
+        nearProgram->setUniform("halfExtent", glm::vec2(h * aspect, h));
+        nearProgram->setUniform("nearPlane", frame.clip.x);
+        nearProgram->setUniform("orthographic", ortho ? 1 : 0);
+    }
 
     // A mirroring world transform turns the cube inside out: swap the culled faces.
     bool mirrored = glm::determinant(glm::mat3(frame.textureToWorld)) < 0.0f;

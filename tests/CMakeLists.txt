@@ -29,3 +29,10 @@ target_compile_definitions(lucent_e2e_tests PRIVATE
   LUCENT_CLI="$<TARGET_FILE:lucent>")
 add_dependencies(lucent_e2e_tests lucent imageinvert)
 gtest_discover_tests(lucent_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Stability suite: stiff and extreme cases, each on the GPU path and the CPU reference.
+file(GLOB LUCENT_STABILITY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
+add_executable(lucent_stability_tests ${LUCENT_STABILITY_TESTS})
+target_link_libraries(lucent_stability_tests PRIVATE lucent_processors lucent_core GTest::gtest_main)
+target_compile_definitions(lucent_stability_tests PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lucent_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

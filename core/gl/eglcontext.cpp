@@ -99,6 +99,7 @@ public:
         const GLBackend b = GLBackend::EGL;
         detail::setCurrentBackend(&b);
         detail::ensureGlewFor(b);
+        markCurrent();
     }
 
 private:

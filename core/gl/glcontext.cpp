@@ -1,5 +1,7 @@
 #include "core/gl/glcontext.h"
 
+#include <atomic>
+
 #include <GL/glew.h>
 
 #include <optional>
@@ -66,6 +68,21 @@ GLBackend parseGLBackend(const std::string& s) {
     if (s == "egl") return GLBackend::EGL;
     throw std::invalid_argument("unknown GL backend '" + s + "' (allowed: osmesa, egl)");
 }
+
+namespace {
+std::atomic<std::uint64_t> nextSerial{1};
+thread_local std::uint64_t currentContextSerial = 0;
+}  // namespace
+
+GLContext::GLContext() : serial_(nextSerial++) {}
+
+GLContext::~GLContext() {
+    if (currentContextSerial == serial_) currentContextSerial = 0;
+}
+
+std::uint64_t GLContext::currentSerial() { return currentContextSerial; }
+
+void GLContext::markCurrent() { currentContextSerial = serial_; }
 
 std::unique_ptr<GLContext> GLContext::create(GLBackend backend) {
     std::unique_ptr<GLContext> ctx = backend == GLBackend::OSMesa ? detail::createOSMesaContext()

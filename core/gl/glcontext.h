@@ -2,6 +2,7 @@
 // One headless OpenGL 4.5 core context behind a small interface, with two backends:
 // OSMesa (default) and EGL surfaceless. After create() the context is current and GLEW is
 // initialized, so any GL call works.
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,8 @@ GLBackend parseGLBackend(const std::string& s);
 
 class GLContext {
 public:
-    virtual ~GLContext() = default;
+    GLContext();
+    virtual ~GLContext();
     /// Creates a 4.5 core context, makes it current, initializes GLEW, installs the
     /// KHR_debug callback. Throws GLError with the reason when any step fails.
     static std::unique_ptr<GLContext> create(GLBackend backend = GLBackend::OSMesa);
@@ -43,7 +45,19 @@ public:
     std::string takeDebugMessages();
     void appendDebugMessage(const std::string& m);
 
+    /// A number unique to this context for the life of the process.
+    std::uint64_t serial() const { return serial_; }
+    /// The serial of the context current on this thread (0: none). Objects that cache GL
+    /// resources across evaluations (volume and transfer-function textures) compare it with
+    /// the serial they were created under, so a new context never sees stale names.
+    static std::uint64_t currentSerial();
+
+protected:
+    /// Backends call this whenever they make their context current.
+    void markCurrent();
+
 private:
+    std::uint64_t serial_;
     std::string label_;
     std::string debugMessages_;
 };

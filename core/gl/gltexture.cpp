@@ -114,6 +114,12 @@ Texture& Texture::operator=(Texture&& o) noexcept {
 
 Texture::~Texture() { release(); }
 
+void Texture::abandon() {
+    if (id_) detail::addGpuBytes(-static_cast<std::int64_t>(bytes_));
+    id_ = 0;
+    bytes_ = 0;
+}
+
 void Texture::release() {
     if (id_) glDeleteTextures(1, &id_);
     detail::addGpuBytes(-static_cast<std::int64_t>(bytes_));

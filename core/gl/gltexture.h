@@ -31,6 +31,9 @@ public:
     void bind(GLuint unit) const { glBindTextureUnit(unit, id_); }
     void setFilter(GLenum min, GLenum mag);
     void setWrap(GLenum wrap);
+    /// Forgets the GL name without deleting it: for textures whose context is gone, where a
+    /// delete could hit an unrelated texture of a new context that reuses the name.
+    void abandon();
 
 protected:
     Texture(GLenum target, GLenum internalFormat, std::size_t texels);

@@ -80,6 +80,7 @@ public:
         const GLBackend b = GLBackend::OSMesa;
         detail::setCurrentBackend(&b);
         detail::ensureGlewFor(b);
+        markCurrent();
     }
 
 private:

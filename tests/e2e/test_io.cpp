@@ -116,6 +116,27 @@ TEST(VolumeTextureTest, UploadsInNativePrecision) {
     EXPECT_EQ(tf[1], 3.5f);
 }
 
+// Volumes outlive contexts (the editor and tests recreate them): a cached texture from a
+// destroyed context must be re-uploaded, never used or deleted by name in the new one.
+TEST(VolumeTextureTest, SurvivesContextRecreation) {
+    Volume v(glm::ivec3(4, 1, 1), VoxelType::UInt8);
+    for (int i = 0; i < 4; ++i) v.as<std::uint8_t>()[i] = std::uint8_t(60 * i);
+    TransferFunction tf;
+    {
+        auto first = GLContext::create(GLBackend::OSMesa);
+        v.texture();
+        tf.texture(16);
+    }
+    auto second = GLContext::create(GLBackend::OSMesa);
+    Texture2D unrelated(glm::ivec2(2, 2), GL_RGBA8);  // may reuse the old names
+    auto t = v.texture().readFloats(1);
+    ASSERT_EQ(t.size(), 4u);
+    EXPECT_FLOAT_EQ(t[3], 180.0f / 255.0f);
+    EXPECT_EQ(tf.texture(16).readFloats(4).size(), 64u);
+    EXPECT_EQ(second->checkErrors(), "");
+    EXPECT_NE(glIsTexture(unrelated.id()), GL_FALSE);
+}
+
 namespace {
 /// Provokes a GL error inside process().
 class BadGL : public Processor {

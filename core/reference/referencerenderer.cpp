@@ -1,0 +1,228 @@
+#include "core/reference/referencerenderer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/error.h"
+#include "core/reference/referenceview.h"
+#include "core/strutil.h"
+#include "core/transferfunction.h"
+#include "core/volume.h"
+
+namespace lucent {
+
+namespace {
+
+constexpr std::int64_t kMaxSamples = std::int64_t(1) << 20;
+
+/// What every pixel of one render shares, computed once.
+struct PreparedScene {
+    const ReferenceScene& scene;
+    ReferenceView view;
+    ReferenceField field;
+    ReferencePhong phong;
+    bool shaded;
+
+    explicit PreparedScene(const ReferenceScene& s)
+        : scene(s), view(makeReferenceView(s.camera, s.volume, s.size)), field(s.volume),
+          phong{s.ambient, s.diffuse, s.specular, s.ka, s.kd, s.ks, s.shininess, s.light},
+          shaded(s.shading == ReferenceShadingMode::Phong) {}
+};
+
+/// a' = 1 - (1 - a)^dt, evaluated as -expm1(dt log1p(-a)) so that small opacities and small
+/// steps keep their precision; dt = 0 gives 0 (x^0 = 1), a = 1 gives 1 for any dt > 0.
+double correctedOpacity(double a, double dt) {
+    if (!(dt > 0.0) || !(a > 0.0)) return 0.0;
+    if (a >= 1.0) return 1.0;
+    return -std::expm1(dt * std::log1p(-a));
+}
+
+/// V = normalize(e - x) (perspective) or -viewDirection (orthographic, and at the eye itself).
+glm::dvec3 viewVector(const ReferenceView& view, const glm::dvec3& x) {
+    if (view.orthographic) return -view.viewDirection;
+    glm::dvec3 d = view.eye - x;
+    double len = glm::length(d);
+    return len >= kReferenceTinyLength ? d / len : -view.viewDirection;
+}
+
+/// c_shaded of the sample at texture position t with TF color c (shading-model.md).
+glm::dvec3 shadeSample(const PreparedScene& p, const glm::dvec3& t, const glm::dvec3& c) {
+    glm::dvec3 x = glm::dvec3(p.view.textureToWorld * glm::dvec4(t, 1.0));
+    glm::dvec3 v = viewVector(p.view, x);
+    glm::dvec3 g = referenceGradient(p.field, p.scene.tf, p.scene.gradientSource, t,
+                                     p.scene.gradientMode);
+    glm::dvec3 n;
+    bool hasNormal = referenceNormal(p.view.normalMatrix, p.field.dims(), g, v, n);
+    return referenceBlinnPhong(p.phong, c, hasNormal ? &n : nullptr, x, v);
+}
+
+glm::dvec4 integratePixel(const PreparedScene& p, int x, int y) {
+    const ReferenceScene& s = p.scene;
+    glm::dvec3 color(0.0);
+    double alpha = 0.0;
+    ReferenceRay ray = referenceRay(p.view, x, y);
+    if (ray.hit) {
+        glm::dvec3 dir = ray.exit - ray.entry;
+        double lengthVoxels = glm::length(dir * p.field.dims());
+        std::int64_t n = referenceSampleCount(lengthVoxels, s.samplingRate);
+        double dt = lengthVoxels / double(n);
+        for (std::int64_t i = 0; i < n; ++i) {
+            glm::dvec3 t = ray.entry + dir * ((double(i) + 0.5) / double(n));
+            glm::dvec4 rgba = referenceClassify(s.tf, p.field.tfCoordinate(t));
+            double a = correctedOpacity(rgba.a, dt);
+            if (a == 0.0) continue;
+            glm::dvec3 c(rgba);
+            if (p.shaded) c = shadeSample(p, t, c);
+            double w = (1.0 - alpha) * a;
+            color += w * c;
+            alpha += w;
+            // 1 - A = 0 makes every later weight 0: stopping changes no bit.
+            if (1.0 - alpha <= 0.0) break;
+        }
+    }
+    double rest = (1.0 - alpha) * s.background.a;
+    color += rest * glm::dvec3(s.background);
+    alpha += rest;
+    return {color, alpha};
+}
+
+/// Double to float without NaN or Inf: NaN becomes 0, magnitudes clamp to FLT_MAX.
+float finiteFloat(double v) {
+    if (std::isnan(v)) return 0.0f;
+    constexpr double m = std::numeric_limits<float>::max();
+    return float(std::clamp(v, -m, m));
+}
+
+void drawProgressBar(double fraction, double seconds) {
+    constexpr int width = 30;
+    int filled = int(std::clamp(fraction, 0.0, 1.0) * width + 0.5);
+    std::string bar(std::size_t(filled), '#');
+    bar.resize(width, ' ');
+    std::fprintf(stderr, "\rreference [%s] %3d%% %6.1f s", bar.c_str(), int(fraction * 100.0 + 0.5),
+                 seconds);
+    std::fflush(stderr);
+}
+
+bool finite(const glm::dvec4& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+}  // namespace
+
+int defaultReferenceThreads() {
+    return int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+void validateReferenceScene(const ReferenceScene& s) {
+    if (s.size.x < 1 || s.size.y < 1)
+        throw ValueError("reference: image size must be positive, got " + std::to_string(s.size.x) +
+                         "x" + std::to_string(s.size.y));
+    if (!std::isfinite(s.samplingRate) || !(s.samplingRate > 0.0))
+        throw ValueError("reference: sampling rate must be positive and finite, got " +
+                         formatDouble(s.samplingRate));
+    if (!std::isfinite(s.shininess) || s.shininess < 0.0)
+        throw ValueError("reference: shininess must be >= 0 and finite, got " +
+                         formatDouble(s.shininess));
+    if (!std::isfinite(s.ka) || !std::isfinite(s.kd) || !std::isfinite(s.ks))
+        throw ValueError("reference: ka, kd and ks must be finite");
+    if (!finite(s.background)) throw ValueError("reference: the background must be finite");
+    glm::ivec3 d = s.volume.dims();
+    if (d.x < 1 || d.y < 1 || d.z < 1) throw ValueError("reference: the volume is empty");
+}
+
+std::int64_t referenceSampleCount(double lengthVoxels, double rate) {
+    double n = std::ceil(lengthVoxels * rate);
+    if (!(n >= 1.0)) return 1;  // also NaN
+    if (n >= double(kMaxSamples)) return kMaxSamples;
+    return std::int64_t(n);
+}
+
+glm::dvec4 renderReferencePixel(const ReferenceScene& scene, int x, int y) {
+    validateReferenceScene(scene);
+    PreparedScene p(scene);
+    return integratePixel(p, x, y);
+}
+
+Image renderReference(const ReferenceScene& scene, const ReferenceProgress& progress) {
+    validateReferenceScene(scene);
+    const PreparedScene p(scene);
+    const int w = scene.size.x, h = scene.size.y;
+    Image image(w, h, 4);
+    int threads = scene.threads > 0 ? scene.threads : defaultReferenceThreads();
+    threads = std::clamp(threads, 1, h);
+
+    std::atomic<int> nextRow{0};
+    std::atomic<int> rowsDone{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    std::mutex mutex;
+    std::condition_variable rowFinished;
+
+    auto worker = [&] {
+        try {
+            for (int row; !failed && (row = nextRow.fetch_add(1)) < h;) {
+                // Image rows run from the top; the model's y from the bottom.
+                int y = h - 1 - row;
+                float* dst = image.pixels.data() + std::size_t(row) * std::size_t(w) * 4;
+                for (int x = 0; x < w; ++x) {
+                    glm::dvec4 c = integratePixel(p, x, y);
+                    for (int k = 0; k < 4; ++k) dst[std::size_t(x) * 4 + std::size_t(k)] = finiteFloat(c[k]);
+                }
+                if (rowsDone.fetch_add(1) + 1 == h) {
+                    std::lock_guard lock(mutex);
+                    rowFinished.notify_all();
+                }
+            }
+        } catch (...) {
+            std::lock_guard lock(mutex);
+            if (!error) error = std::current_exception();
+            failed = true;
+            rowFinished.notify_all();
+        }
+    };
+
+    auto start = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    const bool terminal = ::isatty(2) == 1;
+    bool barShown = false;
+    std::vector<std::thread> pool;
+    pool.reserve(std::size_t(threads));
+    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+    for (bool done = false; !done;) {
+        {
+            std::unique_lock lock(mutex);
+            done = rowFinished.wait_for(lock, std::chrono::milliseconds(100),
+                                        [&] { return failed || rowsDone.load() == h; });
+        }
+        if (done) break;
+        double fraction = double(rowsDone.load()) / double(h);
+        if (progress) progress(fraction);
+        if (terminal && elapsed() > 1.0) {
+            drawProgressBar(fraction, elapsed());
+            barShown = true;
+        }
+    }
+    for (auto& t : pool) t.join();
+    if (barShown) {
+        drawProgressBar(failed ? double(rowsDone.load()) / double(h) : 1.0, elapsed());
+        std::fputc('\n', stderr);
+    }
+    if (error) std::rethrow_exception(error);
+    if (progress) progress(1.0);
+    return image;
+}
+
+}  // namespace lucent

@@ -1,0 +1,123 @@
+#include "processors/referenceraycaster.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "core/reference/referencecache.h"
+#include "core/reference/referencerenderer.h"
+#include "processors/raycaster.h"
+
+namespace lucent {
+
+namespace {
+std::vector<OptionProperty::Option> gradientOptions() {
+    auto opts = gradientFilterOptions();
+    opts.push_back({"precomputed", "Precomputed (gradients inport)"});
+    return opts;
+}
+}  // namespace
+
+ReferenceRaycaster::ReferenceRaycaster()
+    : samplingRate("samplingRate", "Sampling rate",
+                   "Ignored (the Raycaster's rate; the reference uses referenceRate)", 2.0f, 0.01f,
+                   64.0f, InvalidationLevel::InvalidParameters),
+      referenceRate("referenceRate", "Reference rate", "Samples per voxel length of the reference",
+                    32.0f, 1.0f, 1024.0f, InvalidationLevel::InvalidParameters),
+      referenceGradient("referenceGradient", "Reference gradient",
+                        "analytic for smooth procedural volumes, or central differences",
+                        {{"analytic", "Analytic"}, {"central", "Central differences"}}, "analytic",
+                        InvalidationLevel::InvalidParameters),
+      ertThreshold("ertThreshold", "Early termination",
+                   "Ignored (the reference never stops early)", 0.99f, 0.5f, 1.0f,
+                   InvalidationLevel::InvalidParameters),
+      background("background", "Background", "Color behind the volume", {0.0f, 0.0f, 0.0f, 1.0f},
+                 InvalidationLevel::InvalidParameters),
+      camera("camera", "Camera", "View (link with EntryExitPoints)",
+             Camera{{0.0f, 0.0f, 4.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}),
+      shading("shading", "Shading", "none or Blinn-Phong",
+              {{"none", "None"}, {"phong", "Blinn-Phong"}}, "none",
+              InvalidationLevel::InvalidParameters),
+      ambient("ambient", "Ambient", "Ambient term", true, InvalidationLevel::InvalidParameters),
+      diffuse("diffuse", "Diffuse", "Diffuse term", true, InvalidationLevel::InvalidParameters),
+      specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidParameters),
+      ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
+      kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
+      ks("ks", "Specular reflectance", "ks", 1.0f, 0.0f, 1.0f,
+         InvalidationLevel::InvalidParameters),
+      shininess("shininess", "Shininess", "Blinn-Phong exponent", 20.0f, 0.0f, 1000.0f,
+                InvalidationLevel::InvalidParameters),
+      light("light", "Light", "Light source", Light{}),
+      gradient("gradient", "Gradient",
+               "Ignored (the reference uses analytic or converged gradients)", gradientOptions(),
+               "central", InvalidationLevel::InvalidParameters),
+      gradientSource("gradientSource", "Gradient of", "data or classified opacity",
+                     {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
+                     InvalidationLevel::InvalidParameters),
+      countSamples("countSamples", "Count samples", "Ignored (the reference reports no statistic)",
+                   false),
+      threads("threads", "Threads", "Worker threads (0: all cores)", 0, 0, 64),
+      cache("cache", "Cache", "Read and write the on-disk reference cache", true) {
+    addPort(volume);
+    addPort(entry);
+    addPort(exit);
+    addPort(tf);
+    addPort(gradients);
+    addPort(image);
+    for (Property* p : std::initializer_list<Property*>{
+             &samplingRate, &referenceRate, &referenceGradient, &ertThreshold, &background, &camera, &shading,
+             &ambient, &diffuse, &specular, &ka, &kd, &ks, &shininess, &light, &gradient,
+             &gradientSource, &countSamples, &threads, &cache})
+        addProperty(*p);
+}
+
+void ReferenceRaycaster::process(ProcessContext& ctx) {
+    auto vol = volume.data();
+    auto tfData = tf.data();
+    ReferenceScene scene{.volume = *vol, .tf = *tfData};
+    scene.camera = camera.get();
+    scene.size = ctx.imageSize;
+    scene.samplingRate = referenceRate.get();
+    scene.background = glm::dvec4(background.get());
+    scene.shading = shading.get() == "phong" ? ReferenceShadingMode::Phong : ReferenceShadingMode::None;
+    scene.ambient = ambient.get();
+    scene.diffuse = diffuse.get();
+    scene.specular = specular.get();
+    scene.ka = ka.get();
+    scene.kd = kd.get();
+    scene.ks = ks.get();
+    scene.shininess = shininess.get();
+    scene.light = light.get();
+    scene.gradientSource = gradientSource.get() == "alpha" ? ReferenceGradientSource::Alpha
+                                                           : ReferenceGradientSource::Data;
+    scene.gradientMode = referenceGradient.get() == "central" ? ReferenceGradientMode::Central
+                                                              : ReferenceGradientMode::Analytic;
+    scene.threads = threads.get() > 0 ? threads.get() : defaultReferenceThreads();
+
+    Image img;
+    lastCacheHit_ = false;
+    lastCacheWarning_.clear();
+    if (cache.get()) {
+        ReferenceResult r = renderReferenceCached(scene);
+        img = std::move(r.image);
+        lastCacheHit_ = r.cacheHit;
+        lastCacheWarning_ = std::move(r.cacheWarning);
+    } else {
+        img = renderReference(scene);
+    }
+
+    // GL wants the bottom row first; Image rows run from the top.
+    std::vector<float> rows(img.pixels.size());
+    const std::size_t rowFloats = std::size_t(img.width) * 4;
+    for (int y = 0; y < img.height; ++y)
+        std::copy_n(img.pixels.begin() + std::ptrdiff_t(std::size_t(img.height - 1 - y) * rowFloats),
+                    rowFloats, rows.begin() + std::ptrdiff_t(std::size_t(y) * rowFloats));
+    if (!target_) target_ = std::make_shared<RenderTarget>(scene.size);
+    else target_->resize(scene.size);
+    target_->clear();
+    // The render target hands out its texture as const; the upload goes through its id.
+    glTextureSubImage2D(target_->color().id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT,
+                        rows.data());
+    image.setData(target_);
+}
+
+}  // namespace lucent

@@ -1,0 +1,80 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "core/datatypes.h"
+#include "core/gradientvolume.h"
+#include "core/processor.h"
+#include "core/properties.h"
+
+namespace lucent {
+
+/// The converged double-precision CPU reference (core/reference/, docs/reference.md) as a
+/// drop-in for the Raycaster: the same ports and property ids, so a sweep can swap one for
+/// the other by copying property values by id.
+/// Inports  volume, tf; entry, exit (optional, unused: rays are computed analytically from
+///          the camera); gradients (optional, unused: the reference takes analytic or
+///          converged gradients).
+/// Outport  image: RGBA32F of ProcessContext::imageSize, color premultiplied by alpha;
+///          depth is cleared to 1.
+/// Properties:
+///   samplingRate, ertThreshold, gradient, countSamples  accepted for compatibility and
+///                 ignored: the reference samples at referenceRate, never stops early, uses
+///                 analytic gradients for smooth procedural volumes (central differences of
+///                 the double trilinear field otherwise) and reports no sample statistic.
+///   referenceRate samples per voxel length of the reference (1..1024, default 32).
+///   referenceGradient  analytic (default: the procedural field's own gradient for sphere,
+///                 torus and marschner-lobb, central differences for other volumes) |
+///                 central (central differences of the double trilinear field everywhere:
+///                 the converged "central" filter, for golden tests of the shading alone).
+///   background, camera, shading, ambient, diffuse, specular, ka, kd, ks, shininess, light,
+///   gradientSource  as the Raycaster's (docs/shading-model.md).
+///   threads       worker threads (0..64, 0 = all cores); the image does not depend on it.
+///   cache         read and write the on-disk reference cache (default true).
+class ReferenceRaycaster : public Processor {
+    LUCENT_PROCESSOR(ReferenceRaycaster, "ReferenceRaycaster", "Rendering",
+                     "Converged double-precision CPU reference of the Raycaster")
+public:
+    ReferenceRaycaster();
+    void process(ProcessContext& ctx) override;
+
+    Inport<Volume> volume{"volume", "the volume to render"};
+    Inport<RenderTarget> entry{"entry", "entry points (unused: rays are analytic)", true};
+    Inport<RenderTarget> exit{"exit", "exit points (unused: rays are analytic)", true};
+    Inport<TransferFunction> tf{"tf", "transfer function"};
+    Inport<GradientVolume> gradients{"gradients", "precomputed gradients (unused)", true};
+    Outport<RenderTarget> image{"image", "reference image"};
+
+    FloatProperty samplingRate;
+    FloatProperty referenceRate;
+    OptionProperty referenceGradient;
+    FloatProperty ertThreshold;
+    ColorProperty background;
+    CameraProperty camera;
+    OptionProperty shading;
+    BoolProperty ambient;
+    BoolProperty diffuse;
+    BoolProperty specular;
+    FloatProperty ka;
+    FloatProperty kd;
+    FloatProperty ks;
+    FloatProperty shininess;
+    LightProperty light;
+    OptionProperty gradient;
+    OptionProperty gradientSource;
+    BoolProperty countSamples;
+    IntProperty threads;
+    BoolProperty cache;
+
+    /// Whether the last process() read its image from the cache.
+    bool lastCacheHit() const { return lastCacheHit_; }
+    /// Why the last image could not be stored in the cache ("" when it was or was read).
+    const std::string& lastCacheWarning() const { return lastCacheWarning_; }
+
+private:
+    std::shared_ptr<RenderTarget> target_;
+    bool lastCacheHit_ = false;
+    std::string lastCacheWarning_;
+};
+
+}  // namespace lucent

@@ -1,0 +1,259 @@
+// The ReferenceRaycaster in an in-process network beside the GPU Raycaster: same ports and
+// property ids, and the GPU image close to the converged reference.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "core/evaluator.h"
+#include "core/gl/glcontext.h"
+#include "core/gl/shadermanager.h"
+#include "core/image/image.h"
+#include "core/image/metrics.h"
+#include "core/io/volumeio.h"
+#include "core/network.h"
+#include "core/registry.h"
+#include "processors/builtin.h"
+#include "processors/entryexitpoints.h"
+#include "processors/raycaster.h"
+#include "processors/referenceraycaster.h"
+#include "processors/transferfunctionsource.h"
+#include "processors/volumesource.h"
+
+using namespace lucent;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class ReferenceGpuEnvironment : public ::testing::Environment {
+public:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("lucent-reference-e2e-" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+        ::setenv("LUCENT_CACHE_DIR", dir_.c_str(), 1);
+        ::unsetenv("LUCENT_NO_REFERENCE_CACHE");
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+
+private:
+    fs::path dir_;
+};
+[[maybe_unused]] auto* const kEnvironment =
+    ::testing::AddGlobalTestEnvironment(new ReferenceGpuEnvironment);
+
+class ConstantFeed : public Processor {
+    LUCENT_PROCESSOR(ConstantFeed, "ConstantFeed", "Test", "a constant uint8 volume")
+public:
+    ConstantFeed() { addPort(out); }
+    void process(ProcessContext&) override { out.setData(volume); }
+    Outport<Volume> out{"volume"};
+    std::shared_ptr<Volume> volume;
+};
+
+class Grab : public Processor {
+    LUCENT_PROCESSOR(Grab, "Grab", "Test", "reads its input back")
+public:
+    Grab() { addPort(in); }
+    bool isSink() const override { return true; }
+    void process(ProcessContext&) override { image = in.data()->readImage(); }
+    Inport<RenderTarget> in{"in"};
+    Image image;
+};
+
+template <class T> T& add(Network& n, const std::string& name) {
+    return static_cast<T&>(n.addProcessor(std::make_unique<T>(), name));
+}
+
+/// source -> eep -> raycaster -> gpu, and source -> reference -> cpu, cameras linked.
+struct SideBySide {
+    std::unique_ptr<GLContext> gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders;
+    std::unique_ptr<Network> net = std::make_unique<Network>();
+    TransferFunctionSource* tf;
+    EntryExitPoints* eep;
+    Raycaster* rc;
+    ReferenceRaycaster* ref;
+    Grab* gpu;
+    Grab* cpu;
+    std::unique_ptr<Evaluator> ev;
+
+    explicit SideBySide(std::unique_ptr<Processor> src) {
+        Processor& source = net->addProcessor(std::move(src), "source");
+        tf = &add<TransferFunctionSource>(*net, "tf");
+        eep = &add<EntryExitPoints>(*net, "eep");
+        rc = &add<Raycaster>(*net, "raycaster");
+        ref = &add<ReferenceRaycaster>(*net, "reference");
+        gpu = &add<Grab>(*net, "gpu");
+        cpu = &add<Grab>(*net, "cpu");
+        net->connect(*source.outport("volume"), eep->volume);
+        net->connect(*source.outport("volume"), rc->volume);
+        net->connect(*source.outport("volume"), ref->volume);
+        net->connect(tf->tf, rc->tf);
+        net->connect(tf->tf, ref->tf);
+        net->connect(eep->entry, rc->entry);
+        net->connect(eep->exit, rc->exit);
+        net->connect(rc->image, gpu->in);
+        net->connect(ref->image, cpu->in);
+        net->link(eep->camera, rc->camera);
+        net->link(eep->camera, ref->camera);
+        ev = std::make_unique<Evaluator>(*net, gl.get(), &shaders);
+    }
+    ~SideBySide() {
+        ev.reset();
+        net.reset();
+        shaders.clear();
+    }
+    void run() {
+        auto rep = ev->evaluate();
+        ASSERT_TRUE(rep.ok()) << (rep.errors.empty() ? "" : rep.errors.front());
+    }
+    /// The GPU at samplingRate 8 without early termination, every shared property copied
+    /// by id onto the reference (what `lucent sweep --reference cpu` does).
+    void configureGpu() {
+        rc->property("samplingRate")->fromString("8");
+        rc->property("ertThreshold")->fromString("1");
+        for (Property* p : rc->properties())
+            if (Property* q = ref->property(p->id())) q->fromString(p->toString());
+    }
+};
+
+std::unique_ptr<ConstantFeed> constantVolume(int n, std::uint8_t value) {
+    auto feed = std::make_unique<ConstantFeed>();
+    feed->volume = std::make_shared<Volume>(glm::ivec3(n), VoxelType::UInt8);
+    std::fill_n(feed->volume->as<std::uint8_t>(), feed->volume->voxelCount(), value);
+    return feed;
+}
+
+void expectFinite(const Image& img) {
+    for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+
+// Every Raycaster property exists on the ReferenceRaycaster with the same type, so values
+// copy across by id; and the type is registered as a built-in.
+TEST(ReferenceGpu, SharesThePortsAndPropertyIdsOfTheRaycaster) {
+    Raycaster rc;
+    ReferenceRaycaster ref;
+    for (Property* p : rc.properties()) {
+        Property* q = ref.property(p->id());
+        ASSERT_NE(q, nullptr) << p->id();
+        EXPECT_STREQ(q->typeName(), p->typeName()) << p->id();
+        EXPECT_EQ(q->toString(), p->toString()) << p->id() << " default";
+    }
+    for (InportBase* p : rc.inports()) {
+        Port* q = ref.port(p->name());
+        ASSERT_NE(q, nullptr) << p->name();
+        EXPECT_STREQ(q->dataTypeName(), p->dataTypeName()) << p->name();
+    }
+    for (OutportBase* p : rc.outports()) {
+        Port* q = ref.port(p->name());
+        ASSERT_NE(q, nullptr) << p->name();
+        EXPECT_STREQ(q->dataTypeName(), p->dataTypeName()) << p->name();
+    }
+    for (const char* id : {"referenceRate", "threads", "cache"}) EXPECT_NE(ref.property(id), nullptr);
+    ProcessorRegistry registry;
+    registerBuiltinProcessors(registry);
+    auto made = registry.create("ReferenceRaycaster");
+    ASSERT_NE(made, nullptr);
+    EXPECT_EQ(made->info().category, "Rendering");
+}
+
+// Constant medium, shading none. Both integrate the same Beer-Lambert product; the GPU adds
+// only float32 rounding (the TF is constant, so its 1024-texel table is exact). Measured
+// RMSE 5e-7 (llvmpipe); bound 1e-5, still 400x below one 8-bit level.
+TEST(ReferenceGpu, ConstantMediumMatchesTheGpu) {
+    SideBySide s(constantVolume(16, 128));
+    s.net->setImageSize({40, 40});
+    s.tf->keys.fromString("0 1 0.8 0.6 0.1; 1 1 0.8 0.6 0.1");
+    s.eep->camera.fromString("eye=2.5 1.5 4;center=0 0 0;up=0 1 0;fovy=40");
+    s.configureGpu();
+    s.run();
+    expectFinite(s.cpu->image);
+    ImageMetrics m = compareImages(s.gpu->image, s.cpu->image);
+    EXPECT_EQ(m.nanPixels, 0u);
+    std::printf("  rmse %.3g, max %.3g\n", m.rmse, m.maxAbs);
+    EXPECT_LT(m.rmse, 1e-5) << "max " << m.maxAbs;
+    // The centre ray crosses the cube, so the medium is visible.
+    EXPECT_GT(s.cpu->image.at(20, 20, 0), 0.5f);
+}
+
+// Procedural sphere (uint8, 32^3), shading none, a TF with a sharp shell. The GPU differs
+// from the reference by the midpoint rule at rate 8 instead of 32 (error ~ dt^2 f''/24 per
+// unit length), the GPU's fixed-point trilinear weights (8 bits on llvmpipe), float32
+// positions and the TF table (1024 texels; a key between texel centres is smoothed over one
+// texel). Measured RMSE 3e-4 (max 4e-3); bound 1e-3, a quarter of one 8-bit level (the
+// issue's golden bound is 1/255).
+TEST(ReferenceGpu, ProceduralSphereMatchesTheGpu) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set("sphere");
+    src->size.set(32);
+    SideBySide s(std::move(src));
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.3; 0.7 0.2 0.4 1 0.6; 1 1 1 1 0.9");
+    s.eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");
+    s.configureGpu();
+    s.run();
+    expectFinite(s.cpu->image);
+    ImageMetrics m = compareImages(s.gpu->image, s.cpu->image);
+    EXPECT_EQ(m.nanPixels, 0u);
+    std::printf("  rmse %.3g, max %.3g\n", m.rmse, m.maxAbs);
+    EXPECT_LT(m.rmse, 1e-3) << "max " << m.maxAbs;
+    EXPECT_FALSE(s.ref->lastCacheHit());
+
+    // Only the thread count changes: the reference re-runs and reads its image from the cache.
+    s.ref->threads.set(1);
+    Image before = s.cpu->image;
+    s.run();
+    EXPECT_TRUE(s.ref->lastCacheHit());
+    EXPECT_EQ(s.cpu->image.pixels, before.pixels);
+}
+
+
+/// A Phong-shaded side-by-side render of a procedural volume with the GPU's central filter.
+ImageMetrics phongDifference(const std::string& shape, VoxelType type, const std::string& referenceGradient) {
+    auto feed = std::make_unique<ConstantFeed>();
+    feed->volume = generateVolume(shape, glm::ivec3(32), type);
+    SideBySide s(std::move(feed));
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.3; 0.7 0.2 0.4 1 0.6; 1 1 1 1 0.9");
+    s.eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");
+    s.rc->property("shading")->fromString("phong");
+    s.rc->property("gradient")->fromString("central");
+    s.configureGpu();
+    s.ref->referenceGradient.set(referenceGradient);
+    s.run();
+    expectFinite(s.cpu->image);
+    ImageMetrics m = compareImages(s.gpu->image, s.cpu->image);
+    std::printf("  %s phong, reference gradient %s: rmse %.3g, max %.3g\n", shape.c_str(),
+                referenceGradient.c_str(), m.rmse, m.maxAbs);
+    return m;
+}
+
+// Phong on the sphere (uint8 32^3) against the analytic gradient: the GPU's central
+// differences of the sampled data are within about 1 degree of it over the shell. Measured
+// RMSE 5e-4; bound 2e-3.
+TEST(ReferenceGpu, PhongSphereMatchesTheGpu) {
+    ImageMetrics m = phongDifference("sphere", VoxelType::UInt8, "analytic");
+    EXPECT_EQ(m.nanPixels, 0u);
+    EXPECT_LT(m.rmse, 2e-3);
+}
+
+// Phong on Marschner-Lobb (uint16 32^3). Against the converged central filter the GPU is
+// close (measured 2e-4; bound 1e-3); against the analytic gradient it is not (8e-2 measured):
+// at 32^3 the field is under-sampled near the box's corners, and CLAMP_TO_EDGE bends every
+// filtered gradient at the faces, which an opaque TF shows first.
+TEST(ReferenceGpu, PhongMarschnerLobbMatchesTheConvergedCentralFilter) {
+    ImageMetrics m = phongDifference("marschner-lobb", VoxelType::UInt16, "central");
+    EXPECT_EQ(m.nanPixels, 0u);
+    EXPECT_LT(m.rmse, 1e-3);
+}
