@@ -8,7 +8,7 @@
         <Property id="size" value="64"/>
     </Processor>
     <Processor type="TransferFunction" name="tf">
-        <Property id="keys" value="0 0 0 0 0; 0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1"/>
+        <Property id="keys" value="0 0 0 0 0; 0 0 0 0 0; 0.42 0 0 0 0; 0.5 0.9 0.7 0.3 0.9; 0.58 0 0 0 0; 1 0 0 0 0"/>
     </Processor>
     <Processor type="EntryExitPoints" name="eep">
         <Property id="camera" value="eye=2.5 2 3;center=0 0 0;up=0 0 1;fovy=30"/>
