@@ -66,5 +66,6 @@ int listCommand(Args& args);
 int infoCommand(Args& args);
 int compareCommand(Args& args);
 int sweepCommand(Args& args);
+int gradientsCommand(Args& args);
 
 }  // namespace lucent::cli

@@ -18,6 +18,7 @@ const char* kUsage =
     "  info VOLUME       dimensions, voxel type, spacing, value range, memory of a volume\n"
     "  compare A B       image error metrics (RMSE, PSNR, SSIM, max, NaN pixels), heat map\n"
     "  sweep NETWORK     render every combination of --vary values; error against time\n"
+    "  gradients         each gradient estimator against an analytic gradient\n"
     "  help [COMMAND]    this text, or a command's options\n"
     "\n"
     "'lucent COMMAND --help' describes each command.\n";
@@ -52,8 +53,9 @@ int main(int argc, char** argv) {
         if (command == "info") return lucent::cli::infoCommand(a);
         if (command == "compare") return lucent::cli::compareCommand(a);
         if (command == "sweep") return lucent::cli::sweepCommand(a);
+        if (command == "gradients") return lucent::cli::gradientsCommand(a);
         std::cerr << "lucent: unknown command '" << command
-                  << "' (commands: run, validate, list, info, compare, sweep, help)\n";
+                  << "' (commands: run, validate, list, info, compare, sweep, gradients, help)\n";
         return 2;
     } catch (const lucent::cli::UsageError& e) {
         std::cerr << "lucent " << command << ": " << e.what() << "\n"

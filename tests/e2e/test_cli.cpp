@@ -11,7 +11,7 @@ bool contains(const std::string& s, const std::string& what) { return s.find(wha
 }  // namespace
 
 TEST(CliTest, HelpOnEveryCommand) {
-    for (const char* c : {"run", "validate", "list", "info", "compare", "sweep"}) {
+    for (const char* c : {"run", "validate", "list", "info", "compare", "sweep", "gradients"}) {
         auto r = runLucent(std::string(c) + " --help");
         EXPECT_EQ(r.exitCode, 0) << c;
         EXPECT_TRUE(contains(r.out, std::string("usage: lucent ") + c)) << r.out;
@@ -165,4 +165,19 @@ TEST(CliTest, CompareReportsMetricsAndWritesAHeatmap) {
     EXPECT_EQ(sizes.exitCode, 1);
     EXPECT_TRUE(contains(sizes.out, "differ in size")) << sizes.out;
     std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, GradientsReportsAngularErrorPerMethod) {
+    auto r = runLucent("gradients --size 32 --type float32 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    auto meanOf = [&](const std::string& m) {
+        auto at = r.out.find("\"method\":\"" + m + "\",\"mean_deg\":");
+        EXPECT_NE(at, std::string::npos) << m << "\n" << r.out;
+        return std::stod(r.out.substr(r.out.find(':', r.out.find("mean_deg", at)) + 1));
+    };
+    EXPECT_LT(meanOf("central"), meanOf("forward"));
+    EXPECT_LT(meanOf("sobel"), meanOf("backward"));
+    auto bad = runLucent("gradients --shape cube-in-cube");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(contains(bad.out, "no analytic gradient")) << bad.out;
 }

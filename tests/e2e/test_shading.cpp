@@ -5,6 +5,7 @@
 
 #include "core/gl/gltexture.h"
 #include "core/io/volumeio.h"
+#include "core/reference/gradienterror.h"
 #include "processors/gradientprecompute.h"
 #include "tests/e2e/testscene.h"
 
@@ -156,23 +157,8 @@ TEST(ShadingTest, GradientAngularErrorOnMarschnerLobb) {
             auto rep = ev.evaluate({&pre});
             ASSERT_TRUE(rep.ok()) << rep.errors.front();
             auto g = pre.gradients.data()->texture->readFloats(4);
-            glm::ivec3 d = src.volume.data()->dims();
-            double sum = 0.0;
-            int count = 0;
-            // Skip the border, where clamping at the edge distorts every estimator.
-            for (int k = 3; k < d.z - 3; ++k)
-                for (int j = 3; j < d.y - 3; ++j)
-                    for (int i = 3; i < d.x - 3; ++i) {
-                        glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / glm::dvec3(d);
-                        glm::dvec3 exact = proceduralGradient("marschner-lobb", p);
-                        std::size_t idx = (std::size_t(k) * d.y + j) * d.x + i;
-                        glm::dvec3 est(g[idx * 4], g[idx * 4 + 1], g[idx * 4 + 2]);
-                        if (glm::length(exact) < 1e-3 || glm::length(est) < 1e-9) continue;
-                        double c = glm::dot(glm::normalize(exact), glm::normalize(est));
-                        sum += std::acos(std::clamp(c, -1.0, 1.0));
-                        ++count;
-                    }
-            err[m] = sum / count * 180.0 / M_PI;
+            err[m] = compareWithAnalyticGradient("marschner-lobb", src.volume.data()->dims(), g, 4)
+                         .meanDegrees;
         }
     }
     shaders.clear();
