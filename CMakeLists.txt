@@ -30,6 +30,8 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(LUCENT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/modules)
 
 include(GNUInstallDirs)
+# Installed binaries find Lucent's libraries next to them, wherever the prefix is moved.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 include(cmake/LucentDependencies.cmake)
 include(cmake/LucentPlugin.cmake)
 
@@ -37,6 +39,10 @@ add_subdirectory(core)
 add_subdirectory(processors)
 add_subdirectory(modules)
 add_subdirectory(apps)
+
+file(STRINGS core/plugin.h _abi REGEX "define LUCENT_PLUGIN_ABI_VERSION")
+string(REGEX MATCH "[0-9]+" LUCENT_PLUGIN_ABI "${_abi}")
+include(cmake/LucentInstall.cmake)
 
 if(LUCENT_BUILD_TESTS)
   enable_testing()

@@ -14,6 +14,7 @@ target_include_directories(lucent_core PUBLIC
 target_compile_definitions(lucent_core PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
   PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
           LUCENT_BUILD_PLUGIN_DIR="${LUCENT_PLUGIN_OUTPUT_DIR}"
+          LUCENT_BUILD_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
           LUCENT_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 # Link order matters: direct gl* calls must bind to libOSMesa, never to glvnd's libOpenGL/libGL
 # dispatch stubs, which do nothing while an OSMesa context is current (shared/STACK.md). So
@@ -23,9 +24,11 @@ target_link_libraries(lucent_core
   PUBLIC glm::glm "-Wl,--push-state,--no-as-needed" PkgConfig::OSMESA "-Wl,--pop-state"
          GLEW::GLEW OpenGL::EGL
   PRIVATE tinyxml2::tinyxml2 lucent_nifti ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
-set_target_properties(lucent_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(lucent_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+  EXPORT_NAME core)
 
 # lucent_imageio: PNG/EXR/TIFF through OpenImageIO, kept apart so that only what writes or
 # reads images pays OIIO's start-up cost (about 270 shared libraries).
 add_library(lucent_imageio SHARED image/imageio.cpp)
 target_link_libraries(lucent_imageio PUBLIC lucent_core PRIVATE PkgConfig::OIIO)
+set_target_properties(lucent_imageio PROPERTIES EXPORT_NAME imageio)

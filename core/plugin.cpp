@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/paths.h"
 #include "core/strutil.h"
 
 #ifndef LUCENT_BUILD_PLUGIN_DIR
@@ -23,12 +24,18 @@ void PluginContext::addShaderPath(const std::filesystem::path& p) {
 
 std::vector<std::filesystem::path> PluginManager::defaultSearchPaths() {
     std::vector<std::filesystem::path> out;
-    if (std::string(LUCENT_BUILD_PLUGIN_DIR).size()) out.emplace_back(LUCENT_BUILD_PLUGIN_DIR);
+    // The plugins that belong to this Lucent come first: the build tree's modules folder,
+    // or PREFIX/lib/lucent/plugins of an installed (possibly moved) tree.
+    std::filesystem::path prefix = installPrefix();
+    if (prefix.empty()) {
+        if (std::string(LUCENT_BUILD_PLUGIN_DIR).size()) out.emplace_back(LUCENT_BUILD_PLUGIN_DIR);
+    } else {
+        out.push_back(prefix / "lib/lucent/plugins");
+    }
     if (const char* env = std::getenv("LUCENT_PLUGIN_PATH")) {
         for (auto& part : split(env, ':'))
             if (!part.empty()) out.emplace_back(part);
     }
-    out.emplace_back(std::string(LUCENT_INSTALL_PREFIX) + "/lib/lucent/plugins");
     return out;
 }
 

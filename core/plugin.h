@@ -85,8 +85,8 @@ struct PluginRecord {
 class PluginManager {
 public:
     explicit PluginManager(ProcessorRegistry& registry) : registry_(registry) {}
-    /// The build tree's modules folder, $LUCENT_PLUGIN_PATH (colon-separated), and the
-    /// installed plugin folder, in that order.
+    /// This Lucent's own plugin folder (the build tree's modules/, or PREFIX/lib/lucent/plugins
+    /// when installed), then $LUCENT_PLUGIN_PATH (colon-separated), in that order.
     static std::vector<std::filesystem::path> defaultSearchPaths();
     /// Loads one plugin library. Never throws: a refused plugin is returned with `error` set
     /// (missing file, dlopen failure, no entry point, ABI version or tag mismatch, a

@@ -26,7 +26,7 @@ target_link_libraries(lucent_e2e_tests PRIVATE lucent_processors lucent_imageio 
   GTest::gtest_main)
 target_compile_definitions(lucent_e2e_tests PRIVATE
   LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  LUCENT_CLI="$<TARGET_FILE:lucent>")
+  LUCENT_CLI="$<TARGET_FILE:lucent>" LUCENT_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(lucent_e2e_tests lucent imageinvert)
 gtest_discover_tests(lucent_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

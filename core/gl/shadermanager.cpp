@@ -1,5 +1,7 @@
 #include "core/gl/shadermanager.h"
 
+#include "core/paths.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -153,8 +155,11 @@ std::vector<fs::path> defaultShaderPaths() {
             start = end + 1;
         }
     }
-    paths.emplace_back(LUCENT_SOURCE_DIR "/shaders");
-    paths.emplace_back(LUCENT_INSTALL_PREFIX "/share/lucent/shaders");
+    // An installed Lucent uses its own shaders, wherever the tree was moved; a build tree
+    // uses the source tree's, so edits to shaders/ take effect without a rebuild.
+    fs::path prefix = installPrefix();
+    if (!prefix.empty()) paths.push_back(prefix / "share/lucent/shaders");
+    else paths.emplace_back(LUCENT_SOURCE_DIR "/shaders");
     return paths;
 }
 

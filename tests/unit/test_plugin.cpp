@@ -98,7 +98,7 @@ TEST(PluginTest, SearchPathsIncludeBuildTreeAndEnvironment) {
     ::setenv("LUCENT_PLUGIN_PATH", "/a/b:/c/d", 1);
     auto paths = PluginManager::defaultSearchPaths();
     ::unsetenv("LUCENT_PLUGIN_PATH");
-    ASSERT_GE(paths.size(), 4u);
+    ASSERT_EQ(paths.size(), 3u);
     EXPECT_EQ(paths[0], std::filesystem::path(LUCENT_PLUGIN_DIR));
     EXPECT_EQ(paths[1], std::filesystem::path("/a/b"));
     EXPECT_EQ(paths[2], std::filesystem::path("/c/d"));
