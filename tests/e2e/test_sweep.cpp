@@ -259,9 +259,14 @@ TEST(SweepTest, ShippedSweepsRunAtSmallSize) {
         if (contains(slurp(net), "/usr/share/mricron/") &&
             !fs::exists("/usr/share/mricron/templates/ch2.nii.gz"))
             continue;  // mricron-data not installed
-        ASSERT_TRUE(std::regex_search(text, m, valuesAttr)) << e.path();
-        std::string values = m[1].str();
-        std::size_t configs = std::count(values.begin(), values.end(), ',') + 1;
+        // Every <Vary> multiplies the number of configurations (cartesian product).
+        std::size_t configs = 1;
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), valuesAttr);
+             it != std::sregex_iterator(); ++it) {
+            std::string values = (*it)[1].str();
+            configs *= std::count(values.begin(), values.end(), ',') + 1;
+        }
+        ASSERT_GT(configs, 1u) << e.path();
         auto dir = freshDir("sweep-shipped-" + e.path().stem().string());
         auto r = runLucent("sweep " + quoted(e.path()) + " --size 24x24 --frames 1 --out " + quoted(dir));
         ASSERT_EQ(r.exitCode, 0) << e.path() << "\n" << r.out;
