@@ -12,7 +12,7 @@ target_compile_definitions(lucent_unit_tests PRIVATE
   LUCENT_TEST_PLUGIN_DIR="${LUCENT_TEST_PLUGIN_DIR}"
   LUCENT_PLUGIN_DIR="${LUCENT_PLUGIN_OUTPUT_DIR}")
 add_dependencies(lucent_unit_tests imageinvert test_badabi test_badtag test_throwing
-  test_duplicate test_nosymbol)
+  test_duplicate test_nosymbol test_datatype)
 gtest_discover_tests(lucent_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 if(LUCENT_BUILD_EDITOR)
   add_subdirectory(editor)

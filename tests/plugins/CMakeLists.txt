@@ -5,6 +5,7 @@ lucent_add_plugin(test_badabi SOURCES badabi.cpp OUTPUT_DIR ${_dir} NO_INSTALL)
 lucent_add_plugin(test_badtag SOURCES badtag.cpp OUTPUT_DIR ${_dir} NO_INSTALL)
 lucent_add_plugin(test_throwing SOURCES throwing.cpp OUTPUT_DIR ${_dir} NO_INSTALL)
 lucent_add_plugin(test_duplicate SOURCES duplicate.cpp OUTPUT_DIR ${_dir} NO_INSTALL)
+lucent_add_plugin(test_datatype SOURCES datatype.cpp OUTPUT_DIR ${_dir} NO_INSTALL)
 add_library(test_nosymbol MODULE nosymbol.cpp)
 set_target_properties(test_nosymbol PROPERTIES PREFIX "" OUTPUT_NAME "lucent-test_nosymbol"
   LIBRARY_OUTPUT_DIRECTORY ${_dir})

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "core/datatypes.h"
+#include "core/error.h"
 #include "core/image/image.h"
 #include "core/evaluator.h"
 #include "core/gl/glcontext.h"
@@ -147,4 +148,30 @@ TEST(PluginTest, ImageInvertLoadsAndRunsInANetwork) {
         EXPECT_NEAR(grab.image.at(0, 0, 0), 0.2f, 1e-6);
     }
     shaders.clear();
+}
+
+TEST(PluginTest, PluginsAddPortDataTypes) {
+    ProcessorRegistry reg;
+    test::registerTestProcessors(reg);
+    PluginManager pm(reg);
+    PluginRecord rec = pm.load(testPlugin("datatype"));
+    ASSERT_TRUE(rec.loaded) << rec.error;
+    EXPECT_EQ(rec.processorTypes, (std::vector<std::string>{"HistogramSource", "HistogramSum"}));
+    Network net;
+    Processor& src = net.addProcessor(reg.create("HistogramSource"), "src");
+    Processor& sum = net.addProcessor(reg.create("HistogramSum"), "sum");
+    Processor& number = net.addProcessor(reg.create("NumberSource"), "number");
+    EXPECT_EQ(std::string(src.outport("out")->dataTypeName()), "Histogram");
+    try {
+        net.connect(*number.outport("out"), *sum.inport("in"));
+        FAIL() << "a Number must not connect to a Histogram inport";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("(Histogram)"), std::string::npos) << e.what();
+    }
+    net.connect(*src.outport("out"), *sum.inport("in"));
+    src.property("bins")->fromString("5");
+    Evaluator ev(net, nullptr, nullptr);
+    auto rep = ev.evaluate();
+    ASSERT_TRUE(rep.ok()) << rep.errors.front();
+    EXPECT_EQ(sum.property("total")->toString(), "15");
 }
