@@ -6,6 +6,9 @@
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
 //   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
 //   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
+//   SHADE_FUNCTION       extension point for plugins: a function with shadeBlinnPhong's
+//                        signature (color, world gradient, |g| in voxels, world position),
+//                        defined before including this file (modules/anisotropic does)
 #include "lib/sampling.glsl"
 #include "lib/compositing.glsl"
 
@@ -35,6 +38,9 @@ uniform float tfTexelSize;  // 1 / lookup-table resolution
 #include "lib/gradients.glsl"
 #endif
 #include "lib/shading.glsl"
+#ifndef SHADE_FUNCTION
+#define SHADE_FUNCTION shadeBlinnPhong
+#endif
 uniform mat4 textureToWorld;
 uniform mat3 gradientToWorld;  // M^-T diag(dims): voxel-unit gradient to world space
 #endif
@@ -72,7 +78,7 @@ vec3 shade(vec3 c, vec3 p, float intensity) {
     vec3 g = computeGradient(p);
 #endif
     vec3 x = (textureToWorld * vec4(p, 1.0)).xyz;
-    return shadeBlinnPhong(c, gradientToWorld * g, length(g), x);
+    return SHADE_FUNCTION(c, gradientToWorld * g, length(g), x);
 }
 #endif
 

@@ -27,7 +27,7 @@ target_link_libraries(lucent_e2e_tests PRIVATE lucent_processors lucent_imageio 
 target_compile_definitions(lucent_e2e_tests PRIVATE
   LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_BINARY_DIR="${CMAKE_BINARY_DIR}"
   LUCENT_CLI="$<TARGET_FILE:lucent>" LUCENT_CMAKE_COMMAND="${CMAKE_COMMAND}")
-add_dependencies(lucent_e2e_tests lucent imageinvert)
+add_dependencies(lucent_e2e_tests lucent imageinvert anisotropic)
 gtest_discover_tests(lucent_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Stability suite: stiff and extreme cases, each on the GPU path and the CPU reference.

@@ -1,0 +1,1 @@
+lucent_add_plugin(anisotropic SOURCES anisotropicraycaster.cpp SHADER_DIR shaders)

@@ -1,0 +1,155 @@
+#include "modules/anisotropic/anisotropicraycaster.h"
+
+#include "core/gl/shadermanager.h"
+#include "core/plugin.h"
+#include "core/scene.h"
+
+namespace lucent {
+
+namespace {
+constexpr int kTFResolution = 1024;
+
+/// The Raycaster's on-the-fly gradient filters (processors/raycaster.cpp), which a plugin
+/// cannot link: same keys, same lib/gradients.glsl GRADIENT_METHOD values.
+std::vector<OptionProperty::Option> gradientOptions() {
+    return {{"forward", "Forward differences"},
+            {"backward", "Backward differences"},
+            {"central", "Central differences"},
+            {"sobel", "Sobel 3x3x3"},
+            {"filteredSobel", "Filtered Sobel"}};
+}
+std::string gradientDefine(const std::string& key) {
+    if (key == "forward") return "GRADIENT_FORWARD";
+    if (key == "backward") return "GRADIENT_BACKWARD";
+    if (key == "sobel") return "GRADIENT_SOBEL";
+    if (key == "filteredSobel") return "GRADIENT_FILTERED_SOBEL";
+    return "GRADIENT_CENTRAL";
+}
+}  // namespace
+
+AnisotropicRaycaster::AnisotropicRaycaster()
+    : samplingRate("samplingRate", "Sampling rate", "Samples per voxel length", 2.0f, 0.01f,
+                   64.0f, InvalidationLevel::InvalidParameters),
+      ertThreshold("ertThreshold", "Early termination",
+                   "Accumulated opacity at which a ray stops (1: never early)", 0.99f, 0.5f, 1.0f,
+                   InvalidationLevel::InvalidParameters),
+      background("background", "Background", "Color behind the volume", {0.0f, 0.0f, 0.0f, 1.0f},
+                 InvalidationLevel::InvalidParameters),
+      camera("camera", "Camera", "View (link with EntryExitPoints)",
+             Camera{{0.0f, 0.0f, 4.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}),
+      light("light", "Light", "Light source", Light{}),
+      ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
+      kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
+      ks("ks", "Specular reflectance", "ks", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
+      shininess("shininess", "Shininess",
+                "Exponent of the Blinn-Phong and the Kajiya-Kay highlight (0: constant)", 20.0f,
+                0.0f, 1000.0f, InvalidationLevel::InvalidParameters),
+      gradient("gradient", "Gradient", "Gradient estimator", gradientOptions(), "central",
+               InvalidationLevel::InvalidProgram),
+      gradientSource("gradientSource", "Gradient of", "data or classified opacity",
+                     {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
+                     InvalidationLevel::InvalidProgram),
+      fiberSource("fiberSource", "Fiber direction",
+                  "axis: fiberAxis projected onto the surface; gradientTangent: normal x fiberAxis",
+                  {{"axis", "Axis projected onto the surface"},
+                   {"gradientTangent", "Around the axis (normal x axis)"}},
+                  "axis", InvalidationLevel::InvalidProgram),
+      fiberAxis("fiberAxis", "Fiber axis", "World-space fiber direction A", {1.0f, 0.0f, 0.0f},
+                glm::vec3(-1.0f), glm::vec3(1.0f), InvalidationLevel::InvalidParameters),
+      blend("blend", "Blend", "0: Blinn-Phong, 1: Kajiya-Kay strand lighting", 1.0f, 0.0f, 1.0f,
+            InvalidationLevel::InvalidParameters) {
+    addPort(volume);
+    addPort(entry);
+    addPort(exit);
+    addPort(tf);
+    addPort(image);
+    for (Property* p : std::initializer_list<Property*>{
+             &samplingRate, &ertThreshold, &background, &camera, &light, &ka, &kd, &ks,
+             &shininess, &gradient, &gradientSource, &fiberSource, &fiberAxis, &blend})
+        addProperty(*p);
+}
+
+void AnisotropicRaycaster::initialize(ProcessContext&) { empty_ = std::make_unique<VertexArray>(); }
+
+std::map<std::string, std::string> AnisotropicRaycaster::shaderDefines() const {
+    std::map<std::string, std::string> d;
+    d["SHADING"] = "1";
+    d["GRADIENT_METHOD"] = gradientDefine(gradient.get());
+    if (gradientSource.get() == "alpha") d["GRADIENT_FROM_ALPHA"] = "1";
+    d["FIBER_SOURCE"] =
+        fiberSource.get() == "gradientTangent" ? "FIBER_GRADIENT_TANGENT" : "FIBER_AXIS";
+    return d;
+}
+
+void AnisotropicRaycaster::process(ProcessContext& ctx) {
+    auto vol = volume.data();
+    auto entryRT = entry.data();
+    auto exitRT = exit.data();
+    auto tfData = tf.data();
+    glm::ivec2 size = entryRT->size();
+    if (!target_) target_ = std::make_shared<RenderTarget>(size);
+    else target_->resize(size);
+
+    auto program = ctx.shaders->program(
+        {"fullscreen.vert", "anisotropicraycaster.frag", "", shaderDefines()});
+    ViewFrame frame = viewFrame(camera.get(), *vol, size);
+    glm::vec3 dims(vol->dims());
+    program->setUniform("volumeDims", dims);
+    program->setUniform("samplingRate", samplingRate.get());
+    program->setUniform("ertThreshold", ertThreshold.get());
+    program->setUniform("background", background.get());
+    program->setUniform("textureToClip", frame.textureToClip());
+    program->setUniform("volumeToTF", volumeTextureToTF(*vol));
+    program->setUniform("voxelStep", 1.0f / dims);
+    program->setUniform("textureToWorld", frame.textureToWorld);
+    // g_world = M^-T (g ⊙ dims): the voxel-unit gradient to world space (docs/shading-model.md).
+    glm::mat3 m(frame.textureToWorld);
+    glm::mat3 dimsScale(glm::vec3(dims.x, 0, 0), glm::vec3(0, dims.y, 0), glm::vec3(0, 0, dims.z));
+    program->setUniform("gradientToWorld", glm::inverse(glm::transpose(m)) * dimsScale);
+    const Camera& cam = camera.get();
+    const Light& l = light.get();
+    program->setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);
+    program->setUniform("lightPosition", l.position);
+    program->setUniform("lightAmbient", l.ambient);
+    program->setUniform("lightDiffuse", l.diffuse);
+    program->setUniform("lightSpecular", l.specular);
+    program->setUniform("lightAttenuation", l.attenuation);
+    program->setUniform("ka", ka.get());
+    program->setUniform("kd", kd.get());
+    program->setUniform("ks", ks.get());
+    program->setUniform("shininess", shininess.get());
+    program->setUniform("cameraOrthographic",
+                        cam.projection == Camera::Projection::Orthographic ? 1 : 0);
+    program->setUniform("eyePosition", cam.eye);
+    program->setUniform("viewDirection", glm::normalize(cam.center - cam.eye));
+    program->setUniform("fiberAxis", fiberAxis.get());
+    program->setUniform("blend", blend.get());
+
+    entryRT->color().bind(0);
+    exitRT->color().bind(1);
+    vol->texture().bind(2);
+    tfData->texture(kTFResolution).bind(3);
+
+    target_->activate();
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    // Depth is written by the shader (first hit); the test must not discard fragments.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    program->use();
+    empty_->bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_DEPTH_TEST);
+    VertexArray::unbind();
+    RenderTarget::deactivate();
+    image.setData(target_);
+}
+
+}  // namespace lucent
+
+LUCENT_PLUGIN("anisotropic", "1.0", "Kajiya-Kay strand lighting for fibrous tissue",
+              [](lucent::PluginContext& c) {
+                  c.processors().add<lucent::AnisotropicRaycaster>();
+                  c.addShaderPath(LUCENT_PLUGIN_SHADER_DIR);
+              })
