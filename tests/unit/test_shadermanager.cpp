@@ -212,14 +212,15 @@ TEST_F(ShaderManagerTest, ComputeShaderWithDefine) {
         }
 }
 
-TEST(ShaderPathsTest, EnvironmentThenSourceTreeThenInstall) {
+// In a build tree: the environment's folders, then the source tree's shaders/ (an installed
+// Lucent uses PREFIX/share/lucent/shaders instead; SdkTest covers that).
+TEST(ShaderPathsTest, EnvironmentThenSourceTree) {
     ::setenv("LUCENT_SHADER_PATH", "/first::/second", 1);
     const auto paths = defaultShaderPaths();
     ::unsetenv("LUCENT_SHADER_PATH");
-    ASSERT_EQ(paths.size(), 4u);
+    ASSERT_EQ(paths.size(), 3u);
     EXPECT_EQ(paths[0], fs::path("/first"));
     EXPECT_EQ(paths[1], fs::path("/second"));
     EXPECT_EQ(paths[2], fs::path(LUCENT_SOURCE_DIR "/shaders"));
-    EXPECT_EQ(paths[3].filename(), "shaders");
-    EXPECT_EQ(defaultShaderPaths().size(), 2u);
+    EXPECT_EQ(defaultShaderPaths().size(), 1u);
 }
