@@ -140,7 +140,11 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
         }
         if (!p->isReady()) {
             run.note = "inputs not ready";
-            for (auto* out : p->outports()) out->clearData();
+            // New (empty) data: what consumed the old output must see the change.
+            for (auto* out : p->outports()) {
+                out->clearData();
+                out->bumpGeneration();
+            }
             runs[p] = run;
             continue;
         }
@@ -192,17 +196,27 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
                 for (auto* out : p->outports()) out->bumpGeneration();
             report.outputs.insert(report.outputs.end(), ctx.writtenFiles.begin(),
                                   ctx.writtenFiles.end());
-        } catch (const std::exception& e) {
+        } catch (...) {
+            std::string what = "unknown exception";
+            try {
+                throw;
+            } catch (const std::exception& e) {
+                what = e.what();
+            } catch (...) {
+            }
             if (query_) {
                 GLint active = 0;
                 glGetQueryiv(GL_TIME_ELAPSED, GL_CURRENT_QUERY, &active);
                 if (active) glEndQuery(GL_TIME_ELAPSED);
             }
             run.failed = true;
-            run.note = std::string("failed in ") + phase + ": " + e.what();
-            report.errors.push_back(p->label() + " failed in " + phase + ": " + e.what());
+            run.note = std::string("failed in ") + phase + ": " + what;
+            report.errors.push_back(p->label() + " failed in " + phase + ": " + what);
             failedUpstream[p] = p->name();
-            for (auto* out : p->outports()) out->clearData();
+            for (auto* out : p->outports()) {
+                out->clearData();
+                out->bumpGeneration();
+            }
             if (gl_) {
                 gl_->checkErrors();
                 gl_->takeDebugMessages();

@@ -53,8 +53,11 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
         p += n;
         left -= static_cast<std::size_t>(n);
     }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        int err = errno;
+    int synced = ::fsync(fd);
+    int syncErr = errno;
+    int closed = ::close(fd);  // always, even when fsync failed
+    if (synced != 0 || closed != 0) {
+        int err = synced != 0 ? syncErr : errno;
         ::unlink(tmp.c_str());
         throw Error(path.string() + ": write failed: " + std::strerror(err));
     }

@@ -16,6 +16,21 @@ Network::~Network() {
     while (!processors_.empty()) removeProcessor(*processors_.back());
 }
 
+namespace {
+/// Marks a property as being propagated for the guard's lifetime, exceptions included.
+struct PropagationGuard {
+    std::vector<Property*>& list;
+    Property* p;
+    PropagationGuard(std::vector<Property*>& l, Property* prop) : list(l), p(prop) {
+        list.push_back(p);
+    }
+    ~PropagationGuard() {
+        auto it = std::find(list.rbegin(), list.rend(), p);
+        if (it != list.rend()) list.erase(std::next(it).base());
+    }
+};
+}  // namespace
+
 template <class F> void Network::notify(F&& f) {
     auto obs = observers_;
     for (auto* o : obs) f(*o);
@@ -168,15 +183,13 @@ void Network::link(Property& a, Property& b) {
     if (isLinked(a, b)) throw Error("'" + a.path() + "' and '" + b.path() + "' are already linked");
     PropertyLink l{&a, &b};
     links_.push_back(l);
-    propagating_.push_back(&a);
     try {
+        PropagationGuard guard(propagating_, &a);
         b.setFrom(a);
     } catch (...) {
-        propagating_.pop_back();
-        links_.pop_back();
+        std::erase(links_, l);
         throw;
     }
-    propagating_.pop_back();
     notify([&](NetworkObserver& o) { o.linkAdded(l); });
 }
 
@@ -198,15 +211,18 @@ bool Network::isLinked(const Property& a, const Property& b) const {
 
 void Network::onPropertyChanged(Property& p) {
     if (std::find(propagating_.begin(), propagating_.end(), &p) != propagating_.end()) return;
-    propagating_.push_back(&p);
-    // Links form an undirected graph; the guard stops the walk at properties already visited.
-    for (auto l : std::vector<PropertyLink>(links_)) {
-        Property* other = l.a == &p ? l.b : (l.b == &p ? l.a : nullptr);
-        if (!other || std::find(propagating_.begin(), propagating_.end(), other) != propagating_.end())
-            continue;
-        other->setFrom(p);
+    {
+        // Links form an undirected graph; the guard stops the walk at properties already
+        // visited, and leaves the list as it was even when a linked value is refused.
+        PropagationGuard guard(propagating_, &p);
+        for (auto l : std::vector<PropertyLink>(links_)) {
+            Property* other = l.a == &p ? l.b : (l.b == &p ? l.a : nullptr);
+            if (!other ||
+                std::find(propagating_.begin(), propagating_.end(), other) != propagating_.end())
+                continue;
+            other->setFrom(p);
+        }
     }
-    propagating_.pop_back();
     notify([&](NetworkObserver& o) { o.propertyChanged(p); });
 }
 
@@ -262,12 +278,12 @@ std::vector<NetworkProblem> Network::validate() const {
                                         in->dataTypeName() + ") is not connected",
                                     p.get()});
         }
-        for (auto* d : downstream(*p)) {
-            if (d == p.get()) {
-                problems.push_back({p->label() + " is part of a cycle", p.get()});
-                break;
-            }
-        }
+        // connect() refuses cycles; this finds any that were made some other way.
+        bool cyclic = false;
+        for (auto* out : p->outports())
+            for (auto* in : out->connections())
+                if (reaches(*in->processor(), *p)) cyclic = true;
+        if (cyclic) problems.push_back({p->label() + " is part of a cycle", p.get()});
     }
     return problems;
 }

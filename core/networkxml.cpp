@@ -111,7 +111,7 @@ private:
         try {
             p = &net.addProcessor(registry_.create(type), name);
             p->setSourceLine(e->GetLineNum());
-        } catch (const Error& err) {
+        } catch (const std::exception& err) {  // plugin constructors may throw anything
             issue(e->GetLineNum(), err.what());
             return;
         }
@@ -131,7 +131,7 @@ private:
                 }
                 try {
                     prop->fromString(value);
-                } catch (const Error& err) {
+                } catch (const std::exception& err) {
                     issue(c->GetLineNum(), err.what());
                 }
             } else if (cn == "MetaData") {

@@ -108,6 +108,8 @@ PluginRecord PluginManager::load(const std::filesystem::path& file) {
     } catch (const std::exception& e) {
         // The library stays loaded: code it ran may have left objects referring to it.
         return refuse(std::string("registration failed: ") + e.what());
+    } catch (...) {
+        return refuse("registration failed with an exception that is not a std::exception");
     }
     for (auto* f : scratch.entries()) {
         ProcessorFactory copy = *f;

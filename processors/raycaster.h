@@ -36,7 +36,7 @@ namespace lucent {
 ///   light         point or directional light with colors and attenuation (link it with
 ///                 every lighting processor).
 ///   gradient      forward | backward | central | sobel | filteredSobel: estimated per sample
-///                 (1, 3, 6, 18, 64 extra volume fetches); precomputed: one fetch from the
+///                 (4, 4, 6, 54, 64 volume fetches); precomputed: one fetch from the
 ///                 gradients inport.
 ///   gradientSource  data (gradient of the volume) | alpha (of the classified opacity).
 ///   countSamples  count the volume samples taken (one atomic add per ray) and report them

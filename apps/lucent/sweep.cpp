@@ -348,6 +348,8 @@ SweepFile readSweepFile(const fs::path& file, const std::string& text) {
         for (auto& [k, v] : c.attributes)
             if (k != "property" && k != "values")
                 throw Error(at(c) + ": unknown attribute '" + k + "' of <Vary> (allowed: property, values)");
+        for (auto& v : s.varies)
+            if (v.path == *prop) throw Error(at(c) + ": '" + *prop + "' is varied twice");
         s.varies.push_back(makeVary(*prop, *values, at(c)));
     }
     return s;

@@ -4,6 +4,8 @@
 // Opacity correction for a step of `stepVoxels` voxel lengths, the transfer function's
 // opacities being defined per one-voxel step: a' = 1 - (1 - a)^(step / 1).
 vec4 correctOpacity(vec4 c, float stepVoxels) {
+    // A zero-length step contributes nothing (and pow(0, 0) is undefined in GLSL).
+    if (stepVoxels <= 0.0) return vec4(c.rgb, 0.0);
     c.a = 1.0 - pow(1.0 - clamp(c.a, 0.0, 1.0), stepVoxels);
     return c;
 }

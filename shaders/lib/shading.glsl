@@ -48,7 +48,9 @@ vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x) {
     float att = 1.0;
     if (lightType == 0) {
         float d = toLightLength;
-        att = 1.0 / (lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d);
+        // Clamped as in the reference: a light with no constant term sitting on a sample.
+        att = 1.0 / max(lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d,
+                        1e-12);
     }
 #if SHADE_DIFFUSE
     color += att * kd * c * lightDiffuse * max(dot(N, L), 0.0);

@@ -81,16 +81,28 @@ TEST(ShadingTest, ZeroGradientsShadeAmbientOnlyWithoutNaN) {
 }
 
 TEST(ShadingTest, UnshadedNetworksCompileNoGradientCode) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders;
     Raycaster rc;
     EXPECT_TRUE(rc.shaderDefines().empty());
-    ShaderManager shaders;
-    std::string src = shaders.preprocess("raycaster.frag", rc.shaderDefines());
-    EXPECT_NE(src.find("#if SHADING"), std::string::npos);
+    // The linker keeps only uniforms the code uses: voxelStep (gradients) and lightDiffuse
+    // (shading) exist exactly when shading is on.
+    auto unshaded = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
+    EXPECT_EQ(unshaded->uniformLocation("voxelStep"), -1);
+    EXPECT_EQ(unshaded->uniformLocation("lightDiffuse"), -1);
     rc.shading.set("phong");
+    auto shaded = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
+    EXPECT_NE(shaded->uniformLocation("voxelStep"), -1);
+    EXPECT_NE(shaded->uniformLocation("lightDiffuse"), -1);
+    rc.specular.set(false);
+    auto noSpecular = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
+    EXPECT_EQ(noSpecular->uniformLocation("lightSpecular"), -1);
+    EXPECT_NE(shaded->uniformLocation("lightSpecular"), -1);
     rc.gradient.set("precomputed");
     auto d = rc.shaderDefines();
     EXPECT_EQ(d.at("GRADIENT_PRECOMPUTED"), "1");
     EXPECT_EQ(d.count("GRADIENT_METHOD"), 0u);
+    shaders.clear();
 }
 
 TEST(ShadingTest, PrecomputedGradientsMatchOnTheFlyAndAreReusedAcrossCameraMoves) {

@@ -131,7 +131,7 @@ TEST_F(StabilityTest, AnisotropicSpacing) {
     Case c;
     c.volume = procedural("sphere", 20);
     c.volume->setSpacing({0.1f, 1.0f, 10.0f});
-    c.maxRmse = 0.001;
+    c.maxRmse = 2e-4;
     check(c);
 }
 
@@ -211,7 +211,7 @@ TEST_F(StabilityTest, ShininessZeroAndThousand) {
         Case c;
         c.volume = procedural("sphere", 20);
         c.shininess = s;
-        c.maxRmse = 0.002;
+        c.maxRmse = 1.2e-3;
         check(c);
     }
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/properties.h"
 #include "core/evaluator.h"
 #include "core/network.h"
 #include "tests/unit/testprocessors.h"
@@ -242,4 +243,35 @@ TEST(EvaluatorTest, UnchangedOutputsDoNotRerunDownstream) {
     s.invalidate(InvalidationLevel::InvalidResult);
     ev.evaluate();
     EXPECT_EQ(runLog(), (std::vector<std::string>{"s"}));
+}
+
+// A linked value the other side refuses must leave the link mechanism working.
+TEST(NetworkTest, RefusedLinkedValuesDoNotBreakPropagation) {
+    struct Narrow : Processor {
+        LUCENT_PROCESSOR(Narrow, "Narrow", "Test", "a float with a narrow range")
+    public:
+        Narrow() { addProperty(v); }
+        void process(ProcessContext&) override {}
+        FloatProperty v{"v", "V", "", 0.0f, -1.0f, 1.0f};
+    };
+    Chain c;
+    auto& n = static_cast<Narrow&>(c.net.addProcessor(std::make_unique<Narrow>(), "n"));
+    c.net.link(c.src->value, n.v);  // src.value was 1: fine for both
+    EXPECT_THROW(c.src->value.set(5.0f), ValueError);  // n.v refuses 5
+    c.src->value.set(0.5f);
+    EXPECT_EQ(n.v.get(), 0.5f) << "propagation must still work after a refusal";
+    n.v.set(-0.25f);
+    EXPECT_EQ(c.src->value.get(), -0.25f);
+}
+
+// When a processor loses its input, what it fed must notice instead of keeping a stale result.
+TEST(EvaluatorTest, ClearedOutputsReachDownstream) {
+    Chain c;
+    Evaluator ev(c.net, nullptr, nullptr);
+    ev.evaluate();
+    c.net.disconnect(c.src->out, c.add1->a);
+    auto rep = ev.evaluate();
+    EXPECT_EQ(rep.find("add")->note, "inputs not ready");
+    EXPECT_EQ(rep.find("sink")->note, "inputs not ready") << "not 'valid' with a stale value";
+    EXPECT_FALSE(c.sink->in.hasData());
 }
