@@ -66,7 +66,7 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
 
 std::string readFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path.string() + ": cannot open file");
+    if (!in) throw Error(path.string() + ": cannot open file: " + std::strerror(errno));
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();

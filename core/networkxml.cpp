@@ -10,7 +10,8 @@
 namespace lucent {
 
 std::string NetworkIssue::str() const {
-    return file + ":" + std::to_string(line) + ": " + message;
+    // Line 0: the problem concerns the file as a whole.
+    return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;
 }
 
 namespace {
@@ -200,7 +201,10 @@ std::unique_ptr<Network> loadNetwork(const std::filesystem::path& file,
     try {
         xml = readFile(file);
     } catch (const Error&) {
-        std::vector<NetworkIssue> v{{file.string(), 0, "cannot open network file"}};
+        std::error_code ec;
+        std::string why = std::filesystem::exists(file, ec) ? "cannot read network file"
+                                                            : "network file not found";
+        std::vector<NetworkIssue> v{{file.string(), 0, why}};
         if (issues) {
             issues->insert(issues->end(), v.begin(), v.end());
             return nullptr;

@@ -20,7 +20,7 @@ struct NetworkIssue {
     std::string file;
     int line = 0;
     std::string message;
-    /// "file:line: message"
+    /// "file:line: message", or "file: message" when line is 0
     std::string str() const;
 };
 
