@@ -31,34 +31,27 @@ ViewFrame viewFrame(const Camera& camera, const Volume& volume, glm::ivec2 image
     return f;
 }
 
+
 namespace {
-// What the GL texture returns for a stored value: R8/R16 unsigned normalized (v / max),
-// R16_SNORM signed normalized (v / 32767), R32F the value itself.
-double textureScale(const Volume& v) {
-    switch (v.type()) {
-        case VoxelType::UInt8: return 255.0;
-        case VoxelType::UInt16: return 65535.0;
-        case VoxelType::Int16: return 32767.0;
-        case VoxelType::Float32: return 1.0;
-    }
-    return 1.0;
+/// The data range's width; an empty range maps as if it were [lo, lo + 1].
+double dataSpan(const Volume& v) {
+    glm::dvec2 r = v.dataRange();
+    double span = r.y - r.x;
+    return span > 0.0 ? span : 1.0;
 }
 }  // namespace
 
 glm::vec2 volumeTextureToTF(const Volume& v) {
-    glm::dvec2 r = v.dataRange();
-    double span = r.y - r.x;
-    if (!(span > 0.0)) span = 1.0;
-    double s = textureScale(v) / span;
-    double o = -r.x / span;
+    // Texture value t is the stored value / textureValueScale() (unsigned/signed normalized
+    // formats; R32F holds the value itself).
+    double span = dataSpan(v);
+    double s = v.textureValueScale() / span;
+    double o = -v.dataRange().x / span;
     return {float(s), float(o)};
 }
 
 double volumeValueToTF(const Volume& v, double value) {
-    glm::dvec2 r = v.dataRange();
-    double span = r.y - r.x;
-    if (!(span > 0.0)) span = 1.0;
-    return (value - r.x) / span;
+    return (value - v.dataRange().x) / dataSpan(v);
 }
 
 }  // namespace lucent

@@ -73,6 +73,14 @@ glm::ivec2 parseSize(const std::string& s) {
     return {w, h};
 }
 
+GLBackend parseGLOption(const std::string& s) {
+    try {
+        return parseGLBackend(s);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--gl: ") + e.what());
+    }
+}
+
 void Runtime::loadPlugins(const std::vector<std::filesystem::path>& extraDirs) {
     registerBuiltinProcessors(registry);
     plugins = std::make_unique<PluginManager>(registry);

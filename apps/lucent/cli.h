@@ -46,6 +46,8 @@ private:
 int parsePositiveInt(const std::string& s, const std::string& what, int max);
 double parseNumber(const std::string& s, const std::string& what);
 glm::ivec2 parseSize(const std::string& s);
+/// The value of --gl: osmesa or egl (UsageError naming both otherwise).
+GLBackend parseGLOption(const std::string& s);
 
 /// Registry with built-ins and plugins, loaded from the default paths plus extra folders.
 struct Runtime {

@@ -101,14 +101,8 @@ int runCommand(Args& args) {
         } else if (args.flag("--set")) sets.push_back(args.value("--set"));
         else if (args.flag("--output")) outputDir = args.value("--output");
         else if (args.flag("--size")) size = parseSize(args.value("--size"));
-        else if (args.flag("--gl")) {
-            std::string v = args.value("--gl");
-            try {
-                backend = parseGLBackend(v);
-            } catch (const std::invalid_argument& e) {
-                throw UsageError(std::string("--gl: ") + e.what());
-            }
-        } else if (args.flag("--frames")) frames = parsePositiveInt(args.value("--frames"), "--frames", 100000);
+        else if (args.flag("--gl")) backend = parseGLOption(args.value("--gl"));
+        else if (args.flag("--frames")) frames = parsePositiveInt(args.value("--frames"), "--frames", 100000);
         else if (args.flag("--orbit")) orbit = parseNumber(args.value("--orbit"), "--orbit");
         else if (args.flag("--timing")) timing = true;
         else if (args.flag("--json")) json = true;

@@ -39,13 +39,8 @@ int gradientsCommand(Args& args) {
         else if (args.flag("--size")) size = parsePositiveInt(args.value("--size"), "--size", 1024);
         else if (args.flag("--type")) type = args.value("--type");
         else if (args.flag("--json")) json = true;
-        else if (args.flag("--gl")) {
-            try {
-                backend = parseGLBackend(args.value("--gl"));
-            } catch (const std::invalid_argument& e) {
-                throw UsageError(std::string("--gl: ") + e.what());
-            }
-        } else args.unknown();
+        else if (args.flag("--gl")) backend = parseGLOption(args.value("--gl"));
+        else args.unknown();
     }
     if (shape != "sphere" && shape != "torus" && shape != "marschner-lobb")
         throw UsageError("--shape: '" + shape + "' has no analytic gradient (allowed: sphere, "

@@ -527,14 +527,8 @@ int sweepCommand(Args& args) {
             reference = r;
         } else if (args.flag("--frames")) frames = parsePositiveInt(args.value("--frames"), "--frames", kMaxFrames);
         else if (args.flag("--size")) size = parseSize(args.value("--size"));
-        else if (args.flag("--gl")) {
-            std::string v = args.value("--gl");
-            try {
-                backend = parseGLBackend(v);
-            } catch (const std::invalid_argument& e) {
-                throw UsageError(std::string("--gl: ") + e.what());
-            }
-        } else if (args.flag("--out")) {
+        else if (args.flag("--gl")) backend = parseGLOption(args.value("--gl"));
+        else if (args.flag("--out")) {
             outDir = args.value("--out");
             if (outDir.empty()) throw UsageError("--out needs a folder");
         } else if (args.flag("--json")) json = true;

@@ -14,16 +14,6 @@ namespace {
 
 // Stored units per unit of the normalized procedural field (generateVolume stores
 // round(v * max) for integer types, v for float32), which is also the GL texel scale.
-double storedScale(VoxelType type) {
-    switch (type) {
-        case VoxelType::UInt8: return 255.0;
-        case VoxelType::UInt16: return 65535.0;
-        case VoxelType::Int16: return 32767.0;
-        case VoxelType::Float32: return 1.0;
-    }
-    return 1.0;
-}
-
 bool isSmoothProceduralShape(const std::string& shape) {
     return shape == "sphere" || shape == "torus" || shape == "marschner-lobb";
 }
@@ -37,7 +27,7 @@ ReferenceField::ReferenceField(const Volume& volume)
     if (!(span > 0.0)) span = 1.0;
     tfScale_ = 1.0 / span;
     tfOffset_ = -r.x / span;
-    typeScale_ = storedScale(volume.type());
+    typeScale_ = volume.textureValueScale();
     shape_ = volume.proceduralShape();
     analytic_ = isSmoothProceduralShape(shape_);
 }

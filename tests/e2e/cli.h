@@ -3,6 +3,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 
@@ -39,5 +41,18 @@ inline std::string network(const std::string& name) {
 }
 
 inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+/// A file under tests/data/.
+inline std::string data(const std::string& f) {
+    return std::string(LUCENT_SOURCE_DIR) + "/tests/data/" + f;
+}
+inline bool contains(const std::string& s, const std::string& what) {
+    return s.find(what) != std::string::npos;
+}
+/// The whole file, or "" when it cannot be read (tests assert on the content).
+inline std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 }  // namespace lucent::test

@@ -5,10 +5,6 @@
 
 using namespace lucent::test;
 
-namespace {
-std::string data(const std::string& f) { return std::string(LUCENT_SOURCE_DIR) + "/tests/data/" + f; }
-bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
-}  // namespace
 
 TEST(CliTest, HelpOnEveryCommand) {
     for (const char* c : {"run", "validate", "list", "info", "compare", "sweep", "gradients"}) {

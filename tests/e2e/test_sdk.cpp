@@ -17,10 +17,6 @@ int sh(const std::string& cmd, const std::filesystem::path& log) {
     int rc = std::system((cmd + " > '" + log.string() + "' 2>&1").c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 }  // namespace
 
 TEST(SdkTest, OutOfTreePluginAgainstAnInstalledLucent) {

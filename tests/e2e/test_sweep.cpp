@@ -14,15 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string data(const std::string& f) { return std::string(LUCENT_SOURCE_DIR) + "/tests/data/" + f; }
-bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
