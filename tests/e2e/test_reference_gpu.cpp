@@ -24,8 +24,10 @@
 #include "processors/referenceraycaster.h"
 #include "processors/transferfunctionsource.h"
 #include "processors/volumesource.h"
+#include "tests/e2e/testscene.h"
 
 using namespace lucent;
+using namespace lucent::test;
 
 namespace {
 
@@ -50,29 +52,6 @@ private:
 [[maybe_unused]] auto* const kEnvironment =
     ::testing::AddGlobalTestEnvironment(new ReferenceGpuEnvironment);
 
-class ConstantFeed : public Processor {
-    LUCENT_PROCESSOR(ConstantFeed, "ConstantFeed", "Test", "a constant uint8 volume")
-public:
-    ConstantFeed() { addPort(out); }
-    void process(ProcessContext&) override { out.setData(volume); }
-    Outport<Volume> out{"volume"};
-    std::shared_ptr<Volume> volume;
-};
-
-class Grab : public Processor {
-    LUCENT_PROCESSOR(Grab, "Grab", "Test", "reads its input back")
-public:
-    Grab() { addPort(in); }
-    bool isSink() const override { return true; }
-    void process(ProcessContext&) override { image = in.data()->readImage(); }
-    Inport<RenderTarget> in{"in"};
-    Image image;
-};
-
-template <class T> T& add(Network& n, const std::string& name) {
-    return static_cast<T&>(n.addProcessor(std::make_unique<T>(), name));
-}
-
 /// source -> eep -> raycaster -> gpu, and source -> reference -> cpu, cameras linked.
 struct SideBySide {
     std::unique_ptr<GLContext> gl = GLContext::create(GLBackend::OSMesa);
@@ -82,8 +61,8 @@ struct SideBySide {
     EntryExitPoints* eep;
     Raycaster* rc;
     ReferenceRaycaster* ref;
-    Grab* gpu;
-    Grab* cpu;
+    ImageGrab* gpu;
+    ImageGrab* cpu;
     std::unique_ptr<Evaluator> ev;
 
     explicit SideBySide(std::unique_ptr<Processor> src) {
@@ -92,8 +71,8 @@ struct SideBySide {
         eep = &add<EntryExitPoints>(*net, "eep");
         rc = &add<Raycaster>(*net, "raycaster");
         ref = &add<ReferenceRaycaster>(*net, "reference");
-        gpu = &add<Grab>(*net, "gpu");
-        cpu = &add<Grab>(*net, "cpu");
+        gpu = &add<ImageGrab>(*net, "gpu");
+        cpu = &add<ImageGrab>(*net, "cpu");
         net->connect(*source.outport("volume"), eep->volume);
         net->connect(*source.outport("volume"), rc->volume);
         net->connect(*source.outport("volume"), ref->volume);
@@ -125,13 +104,6 @@ struct SideBySide {
             if (Property* q = ref->property(p->id())) q->fromString(p->toString());
     }
 };
-
-std::unique_ptr<ConstantFeed> constantVolume(int n, std::uint8_t value) {
-    auto feed = std::make_unique<ConstantFeed>();
-    feed->volume = std::make_shared<Volume>(glm::ivec3(n), VoxelType::UInt8);
-    std::fill_n(feed->volume->as<std::uint8_t>(), feed->volume->voxelCount(), value);
-    return feed;
-}
 
 void expectFinite(const Image& img) {
     for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v));
@@ -221,7 +193,7 @@ TEST(ReferenceGpu, ProceduralSphereMatchesTheGpu) {
 
 /// A Phong-shaded side-by-side render of a procedural volume with the GPU's central filter.
 ImageMetrics phongDifference(const std::string& shape, VoxelType type, const std::string& referenceGradient) {
-    auto feed = std::make_unique<ConstantFeed>();
+    auto feed = std::make_unique<VolumeFeed>();
     feed->volume = generateVolume(shape, glm::ivec3(32), type);
     SideBySide s(std::move(feed));
     s.net->setImageSize({48, 48});
