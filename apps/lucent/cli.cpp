@@ -24,6 +24,15 @@ bool Args::flag(const std::string& name) {
     return false;
 }
 
+bool Args::toggle(const std::string& name) {
+    if (done()) return false;
+    const std::string& a = args_[pos_];
+    if (a.rfind(name + "=", 0) == 0) throw UsageError(name + " takes no value (got '" + a + "')");
+    if (a != name) return false;
+    ++pos_;
+    return true;
+}
+
 std::string Args::value(const std::string& name) {
     if (inlineValue_) {
         std::string v = *inlineValue_;

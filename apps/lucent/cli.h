@@ -30,6 +30,8 @@ public:
     const std::string& peek() const { return args_[pos_]; }
     /// If the next argument is --name (or --name=...), consumes it.
     bool flag(const std::string& name);
+    /// A switch without a value (--json, --timing, --help): "--name=x" is a UsageError.
+    bool toggle(const std::string& name);
     /// After flag(): the option's value (from "=..." or the next argument).
     std::string value(const std::string& name);
     std::string positional();

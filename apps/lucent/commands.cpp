@@ -95,7 +95,7 @@ int runCommand(Args& args) {
     std::vector<std::filesystem::path> pluginDirs;
 
     while (!args.done()) {
-        if (args.flag("--help") || args.flag("-h")) {
+        if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << kRunHelp;
             return 0;
         } else if (args.flag("--set")) sets.push_back(args.value("--set"));
@@ -104,8 +104,8 @@ int runCommand(Args& args) {
         else if (args.flag("--gl")) backend = parseGLOption(args.value("--gl"));
         else if (args.flag("--frames")) frames = parsePositiveInt(args.value("--frames"), "--frames", 100000);
         else if (args.flag("--orbit")) orbit = parseNumber(args.value("--orbit"), "--orbit");
-        else if (args.flag("--timing")) timing = true;
-        else if (args.flag("--json")) json = true;
+        else if (args.toggle("--timing")) timing = true;
+        else if (args.toggle("--json")) json = true;
         else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
         else if (args.peek().rfind("-", 0) == 0 && args.peek() != "-") args.unknown();
         else if (networkPath.empty()) networkPath = args.positional();
@@ -233,7 +233,7 @@ int validateCommand(Args& args) {
     std::string networkPath;
     std::vector<std::filesystem::path> pluginDirs;
     while (!args.done()) {
-        if (args.flag("--help") || args.flag("-h")) {
+        if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << "usage: lucent validate NETWORK [--plugin-dir DIR]...\n\n"
                          "Checks a network file: XML, processor types, properties and their\n"
                          "values, connections (types, cycles), links, required inports.\n"
@@ -266,12 +266,12 @@ int listCommand(Args& args) {
     bool json = false;
     std::vector<std::filesystem::path> pluginDirs;
     while (!args.done()) {
-        if (args.flag("--help") || args.flag("-h")) {
+        if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << "usage: lucent list [--json] [--plugin-dir DIR]...\n\n"
                          "Lists processor types (built-in and from plugins) with their ports and\n"
                          "properties.\n";
             return 0;
-        } else if (args.flag("--json")) json = true;
+        } else if (args.toggle("--json")) json = true;
         else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
         else args.unknown();
     }
@@ -343,12 +343,12 @@ int infoCommand(Args& args) {
     std::string path;
     bool json = false;
     while (!args.done()) {
-        if (args.flag("--help") || args.flag("-h")) {
+        if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << "usage: lucent info VOLUME [--json]\n\n"
                          "Prints dimensions, voxel type, spacing, value range and memory size of a\n"
                          "volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha).\n";
             return 0;
-        } else if (args.flag("--json")) json = true;
+        } else if (args.toggle("--json")) json = true;
         else if (args.peek().rfind("-", 0) == 0) args.unknown();
         else if (path.empty()) path = args.positional();
         else args.unknown();

@@ -17,7 +17,7 @@ int compareCommand(Args& args) {
     double scale = 0.0;
     bool json = false;
     while (!args.done()) {
-        if (args.flag("--help") || args.flag("-h")) {
+        if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << "usage: lucent compare A B [--diff HEATMAP.png] [--scale E] [--json]\n\n"
                          "Compares two images of equal size over RGBA: RMSE, PSNR (dB, signal range\n"
                          "[0,1]; inf for identical images), mean SSIM, largest absolute channel\n"
@@ -30,7 +30,7 @@ int compareCommand(Args& args) {
             return 0;
         } else if (args.flag("--diff")) diff = args.value("--diff");
         else if (args.flag("--scale")) scale = parseNumber(args.value("--scale"), "--scale");
-        else if (args.flag("--json")) json = true;
+        else if (args.toggle("--json")) json = true;
         else if (args.peek().rfind("-", 0) == 0) args.unknown();
         else if (files.size() < 2) files.push_back(args.positional());
         else args.unknown();

@@ -23,7 +23,7 @@ int gradientsCommand(Args& args) {
     bool json = false;
     GLBackend backend = GLBackend::OSMesa;
     while (!args.done()) {
-        if (args.flag("--help") || args.flag("-h")) {
+        if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << "usage: lucent gradients [--shape S] [--size N] [--type T] [--gl B] [--json]\n\n"
                          "Computes every gradient estimator (forward, backward, central, sobel,\n"
                          "filteredSobel) at the voxel centres of a procedural volume on the GPU\n"
@@ -32,13 +32,14 @@ int gradientsCommand(Args& args) {
                          "precompute. Voxels within 3 of the faces are left out (every estimator\n"
                          "is clamped there).\n"
                          "  --shape S  sphere, torus or marschner-lobb (default marschner-lobb)\n"
-                         "  --size N   edge length in voxels (default 64)\n"
+                         "  --size N   edge length in voxels (8..512, default 64; the float32\n"
+                         "             gradients of 512^3 take 2 GiB of GPU memory)\n"
                          "  --type T   uint8 (default), uint16, int16, float32\n";
             return 0;
         } else if (args.flag("--shape")) shape = args.value("--shape");
-        else if (args.flag("--size")) size = parsePositiveInt(args.value("--size"), "--size", 1024);
+        else if (args.flag("--size")) size = parsePositiveInt(args.value("--size"), "--size", 512);
         else if (args.flag("--type")) type = args.value("--type");
-        else if (args.flag("--json")) json = true;
+        else if (args.toggle("--json")) json = true;
         else if (args.flag("--gl")) backend = parseGLOption(args.value("--gl"));
         else args.unknown();
     }

@@ -517,7 +517,7 @@ int sweepCommand(Args& args) {
     std::vector<fs::path> pluginDirs;
 
     while (!args.done()) {
-        if (args.flag("--help") || args.flag("-h")) {
+        if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << kSweepHelp;
             return 0;
         } else if (args.flag("--vary")) cliVaries.push_back(parseVaryOption(args.value("--vary")));
@@ -531,7 +531,7 @@ int sweepCommand(Args& args) {
         else if (args.flag("--out")) {
             outDir = args.value("--out");
             if (outDir.empty()) throw UsageError("--out needs a folder");
-        } else if (args.flag("--json")) json = true;
+        } else if (args.toggle("--json")) json = true;
         else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
         else if (args.peek().rfind("-", 0) == 0 && args.peek() != "-") args.unknown();
         else if (input.empty()) input = args.positional();

@@ -177,3 +177,12 @@ TEST(CliTest, GradientsReportsAngularErrorPerMethod) {
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_TRUE(contains(bad.out, "no analytic gradient")) << bad.out;
 }
+
+TEST(CliTest, SwitchesTakeNoValue) {
+    auto r = runLucent("run " + network("procedural-cube.xml") + " --json=false");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "--json takes no value")) << r.out;
+    r = runLucent("gradients --size 4096");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.out, "out of range 1..512")) << r.out;
+}
