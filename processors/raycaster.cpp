@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
+#include "core/shadinguniforms.h"
 
 namespace lucent {
 
@@ -124,29 +125,9 @@ void Raycaster::process(ProcessContext& ctx) {
     program->setUniform("textureToClip", frame.textureToClip());
     program->setUniform("volumeToTF", volumeTextureToTF(*vol));
     if (shaded) {
-        const Camera& cam = camera.get();
-        const Light& l = light.get();
-        program->setUniform("voxelStep", 1.0f / dims);
-        program->setUniform("textureToWorld", frame.textureToWorld);
-        // Normals transform with the inverse transpose; the voxel-unit gradient becomes a
-        // texture-space one by scaling with dims (docs/shading-model.md).
-        glm::mat3 m(frame.textureToWorld);
-        glm::mat3 dimsScale(glm::vec3(dims.x, 0, 0), glm::vec3(0, dims.y, 0), glm::vec3(0, 0, dims.z));
-        program->setUniform("gradientToWorld", glm::inverse(glm::transpose(m)) * dimsScale);
-        program->setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);
-        program->setUniform("lightPosition", l.position);
-        program->setUniform("lightAmbient", l.ambient);
-        program->setUniform("lightDiffuse", l.diffuse);
-        program->setUniform("lightSpecular", l.specular);
-        program->setUniform("lightAttenuation", l.attenuation);
-        program->setUniform("ka", ka.get());
-        program->setUniform("kd", kd.get());
-        program->setUniform("ks", ks.get());
-        program->setUniform("shininess", shininess.get());
-        program->setUniform("cameraOrthographic",
-                            cam.projection == Camera::Projection::Orthographic ? 1 : 0);
-        program->setUniform("eyePosition", cam.eye);
-        program->setUniform("viewDirection", glm::normalize(cam.center - cam.eye));
+        setGradientUniforms(*program, frame, vol->dims());
+        setShadingUniforms(*program, light.get(),
+                           {ka.get(), kd.get(), ks.get(), shininess.get()}, camera.get());
         program->setUniform("tfTexelSize", 1.0f / float(kTFResolution));
     }
 

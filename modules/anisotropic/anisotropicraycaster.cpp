@@ -3,6 +3,7 @@
 #include "core/gl/shadermanager.h"
 #include "core/plugin.h"
 #include "core/scene.h"
+#include "core/shadinguniforms.h"
 
 namespace lucent {
 
@@ -100,28 +101,9 @@ void AnisotropicRaycaster::process(ProcessContext& ctx) {
     program->setUniform("background", background.get());
     program->setUniform("textureToClip", frame.textureToClip());
     program->setUniform("volumeToTF", volumeTextureToTF(*vol));
-    program->setUniform("voxelStep", 1.0f / dims);
-    program->setUniform("textureToWorld", frame.textureToWorld);
-    // g_world = M^-T (g ⊙ dims): the voxel-unit gradient to world space (docs/shading-model.md).
-    glm::mat3 m(frame.textureToWorld);
-    glm::mat3 dimsScale(glm::vec3(dims.x, 0, 0), glm::vec3(0, dims.y, 0), glm::vec3(0, 0, dims.z));
-    program->setUniform("gradientToWorld", glm::inverse(glm::transpose(m)) * dimsScale);
-    const Camera& cam = camera.get();
-    const Light& l = light.get();
-    program->setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);
-    program->setUniform("lightPosition", l.position);
-    program->setUniform("lightAmbient", l.ambient);
-    program->setUniform("lightDiffuse", l.diffuse);
-    program->setUniform("lightSpecular", l.specular);
-    program->setUniform("lightAttenuation", l.attenuation);
-    program->setUniform("ka", ka.get());
-    program->setUniform("kd", kd.get());
-    program->setUniform("ks", ks.get());
-    program->setUniform("shininess", shininess.get());
-    program->setUniform("cameraOrthographic",
-                        cam.projection == Camera::Projection::Orthographic ? 1 : 0);
-    program->setUniform("eyePosition", cam.eye);
-    program->setUniform("viewDirection", glm::normalize(cam.center - cam.eye));
+    setGradientUniforms(*program, frame, vol->dims());
+    setShadingUniforms(*program, light.get(), {ka.get(), kd.get(), ks.get(), shininess.get()},
+                       camera.get());
     program->setUniform("fiberAxis", fiberAxis.get());
     program->setUniform("blend", blend.get());
 

@@ -2,6 +2,8 @@
 // property ids, and the GPU image close to the converged reference.
 #include <gtest/gtest.h>
 
+#include "tests/common/referencecacheenv.h"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -33,24 +35,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ReferenceGpuEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("lucent-reference-e2e-" + std::to_string(::getpid()));
-        fs::create_directories(dir_);
-        ::setenv("LUCENT_CACHE_DIR", dir_.c_str(), 1);
-        ::unsetenv("LUCENT_NO_REFERENCE_CACHE");
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-
-private:
-    fs::path dir_;
-};
 [[maybe_unused]] auto* const kEnvironment =
-    ::testing::AddGlobalTestEnvironment(new ReferenceGpuEnvironment);
+    ::testing::AddGlobalTestEnvironment(new test::ReferenceCacheEnvironment("e2e"));
 
 /// source -> eep -> raycaster -> gpu, and source -> reference -> cpu, cameras linked.
 struct SideBySide {

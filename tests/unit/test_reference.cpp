@@ -3,6 +3,8 @@
 // Blinn-Phong and attenuation, thread independence, and the on-disk cache.
 #include <gtest/gtest.h>
 
+#include "tests/common/referencecacheenv.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,25 +32,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Every test uses its own cache folder, never the user's.
-class ReferenceEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("lucent-reference-unit-" + std::to_string(::getpid()));
-        fs::create_directories(dir_);
-        ::setenv("LUCENT_CACHE_DIR", dir_.c_str(), 1);
-        ::unsetenv("LUCENT_NO_REFERENCE_CACHE");
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-
-private:
-    fs::path dir_;
-};
 [[maybe_unused]] auto* const kEnvironment =
-    ::testing::AddGlobalTestEnvironment(new ReferenceEnvironment);
+    ::testing::AddGlobalTestEnvironment(new test::ReferenceCacheEnvironment("unit"));
 
 std::shared_ptr<Volume> constantVolume(int n, std::uint8_t value) {
     auto v = std::make_shared<Volume>(glm::ivec3(n), VoxelType::UInt8);

@@ -1,0 +1,39 @@
+#include "core/shadinguniforms.h"
+
+#include "core/camera.h"
+#include "core/gl/glprogram.h"
+#include "core/light.h"
+#include "core/scene.h"
+
+namespace lucent {
+
+void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 dims) {
+    glm::vec3 d(dims);
+    program.setUniform("voxelStep", 1.0f / d);
+    program.setUniform("textureToWorld", frame.textureToWorld);
+    // Normals transform with the inverse transpose; the voxel-unit gradient becomes a
+    // texture-space one by scaling with dims.
+    glm::mat3 m(frame.textureToWorld);
+    glm::mat3 dimsScale(glm::vec3(d.x, 0, 0), glm::vec3(0, d.y, 0), glm::vec3(0, 0, d.z));
+    program.setUniform("gradientToWorld", glm::inverse(glm::transpose(m)) * dimsScale);
+}
+
+void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial& material,
+                        const Camera& cam) {
+    program.setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);
+    program.setUniform("lightPosition", l.position);
+    program.setUniform("lightAmbient", l.ambient);
+    program.setUniform("lightDiffuse", l.diffuse);
+    program.setUniform("lightSpecular", l.specular);
+    program.setUniform("lightAttenuation", l.attenuation);
+    program.setUniform("ka", material.ka);
+    program.setUniform("kd", material.kd);
+    program.setUniform("ks", material.ks);
+    program.setUniform("shininess", material.shininess);
+    program.setUniform("cameraOrthographic",
+                       cam.projection == Camera::Projection::Orthographic ? 1 : 0);
+    program.setUniform("eyePosition", cam.eye);
+    program.setUniform("viewDirection", glm::normalize(cam.center - cam.eye));
+}
+
+}  // namespace lucent
