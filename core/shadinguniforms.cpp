@@ -3,6 +3,7 @@
 #include "core/camera.h"
 #include "core/gl/glprogram.h"
 #include "core/light.h"
+#include "core/lightframe.h"
 #include "core/scene.h"
 
 namespace lucent {
@@ -34,6 +35,27 @@ void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial&
                        cam.projection == Camera::Projection::Orthographic ? 1 : 0);
     program.setUniform("eyePosition", cam.eye);
     program.setUniform("viewDirection", glm::normalize(cam.center - cam.eye));
+}
+
+void setShadowRayUniforms(Program& program, const Light& l, const glm::mat4& textureToWorld,
+                          const ShadowRaySettings& settings) {
+    glm::dmat4 worldToTexture = glm::inverse(glm::dmat4(textureToWorld));
+    bool point = l.type == Light::Type::Point;
+    glm::dvec4 v = worldToTexture * glm::dvec4(glm::dvec3(l.position), point ? 1.0 : 0.0);
+    program.setUniform("shadowLightIsPoint", point ? 1 : 0);
+    program.setUniform("shadowLight", glm::vec3(v));
+    program.setUniform("shadowRate", settings.rate);
+    program.setUniform("shadowThreshold", settings.threshold);
+    program.setUniform("shadowBias", settings.bias);
+}
+
+void setLightFrameUniforms(Program& program, const LightFrame& f) {
+    program.setUniform("lightProjection", int(f.projection));
+    program.setUniform("lightOrigin", glm::vec3(f.origin));
+    program.setUniform("lightForward", glm::vec3(f.forward));
+    program.setUniform("lightRight", glm::vec3(f.right));
+    program.setUniform("lightUp", glm::vec3(f.up));
+    program.setUniform("lightExtent", float(f.extent));
 }
 
 }  // namespace lucent

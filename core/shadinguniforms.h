@@ -1,6 +1,7 @@
 #pragma once
-// The C++ side of shaders/lib/gradients.glsl and shaders/lib/shading.glsl: every raycaster
-// that includes them (the built-in Raycaster, plugins) sets their uniforms through these.
+// The C++ side of shaders/lib/gradients.glsl, shading.glsl, shadowrays.glsl and
+// lightspace.glsl: every raycaster that includes them (the built-in Raycaster, plugins) and
+// every shadow processor sets their uniforms through these.
 #include <glm/glm.hpp>
 
 namespace lucent {
@@ -8,6 +9,7 @@ namespace lucent {
 class Program;
 struct Camera;
 struct Light;
+struct LightFrame;
 struct ViewFrame;
 
 struct ShadingMaterial {
@@ -23,5 +25,18 @@ void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 di
 /// The light, the material and the view of lib/shading.glsl.
 void setShadingUniforms(Program& program, const Light& light, const ShadingMaterial& material,
                         const Camera& camera);
+
+struct ShadowRaySettings {
+    float rate = 1.0f;       // samples per voxel length
+    float threshold = 0.5f;  // opaque rays
+    float bias = 1.0f;       // voxel lengths
+};
+
+/// The light in texture space (position, or direction towards it) and the shadow-ray
+/// settings of lib/shadowrays.glsl, for a volume whose texture-to-world matrix is given.
+void setShadowRayUniforms(Program& program, const Light& light, const glm::mat4& textureToWorld,
+                          const ShadowRaySettings& settings);
+/// The uniforms of lib/lightspace.glsl.
+void setLightFrameUniforms(Program& program, const LightFrame& frame);
 
 }  // namespace lucent

@@ -23,7 +23,25 @@ std::string gradientMethodDefine(const std::string& key) {
     return "GRADIENT_CENTRAL";
 }
 
+std::vector<OptionProperty::Option> shadowOptions() {
+    return {{"none", "None"},
+            {"opaqueRays", "Shadow rays, opaque"},
+            {"alphaRays", "Shadow rays, alpha"},
+            {"shadowMap", "Shadow map (shadowMap inport)"},
+            {"deepShadowMap", "Deep shadow map (deepShadowMap inport)"},
+            {"shadowVolume", "Shadow volume (shadowVolume inport)"}};
+}
+
 namespace {
+std::string shadowModeDefine(const std::string& key) {
+    if (key == "opaqueRays") return "SHADOW_OPAQUE_RAYS";
+    if (key == "alphaRays") return "SHADOW_ALPHA_RAYS";
+    if (key == "shadowMap") return "SHADOW_MAP";
+    if (key == "deepShadowMap") return "SHADOW_DEEP_MAP";
+    if (key == "shadowVolume") return "SHADOW_VOLUME";
+    return "SHADOW_NONE";
+}
+
 std::vector<OptionProperty::Option> raycasterGradientOptions() {
     auto opts = gradientFilterOptions();
     opts.push_back({"precomputed", "Precomputed (gradients inport)"});
@@ -60,6 +78,17 @@ Raycaster::Raycaster()
       gradientSource("gradientSource", "Gradient of", "data or classified opacity",
                      {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
                      InvalidationLevel::InvalidProgram),
+      shadows("shadows", "Shadows", "Shadow technique (needs shading phong)", shadowOptions(),
+              "none", InvalidationLevel::InvalidProgram),
+      shadowSamplingRate("shadowSamplingRate", "Shadow sampling rate",
+                         "Samples per voxel length along shadow rays", 1.0f, 0.01f, 64.0f,
+                         InvalidationLevel::InvalidParameters),
+      shadowThreshold("shadowThreshold", "Shadow threshold",
+                      "Opaque shadow rays: the opacity that blocks the light", 0.5f, 0.0f, 1.0f,
+                      InvalidationLevel::InvalidParameters),
+      shadowBias("shadowBias", "Shadow bias",
+                 "Voxel lengths toward the light before shadows are looked up", 1.0f, 0.0f, 16.0f,
+                 InvalidationLevel::InvalidParameters),
       countSamples("countSamples", "Count samples",
                    "Report the number of volume samples taken (statistic 'samples')", false,
                    InvalidationLevel::InvalidProgram) {
@@ -68,11 +97,14 @@ Raycaster::Raycaster()
     addPort(exit);
     addPort(tf);
     addPort(gradients);
+    addPort(shadowMap);
+    addPort(deepShadowMap);
+    addPort(shadowVolume);
     addPort(image);
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
              &specular, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
-             &countSamples})
+             &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &countSamples})
         addProperty(*p);
 }
 
@@ -89,6 +121,7 @@ std::map<std::string, std::string> Raycaster::shaderDefines() const {
     if (gradient.get() == "precomputed") d["GRADIENT_PRECOMPUTED"] = "1";
     else d["GRADIENT_METHOD"] = gradientMethodDefine(gradient.get());
     if (gradientSource.get() == "alpha") d["GRADIENT_FROM_ALPHA"] = "1";
+    if (shadows.get() != "none") d["SHADOW_MODE"] = shadowModeDefine(shadows.get());
     return d;
 }
 
@@ -111,6 +144,23 @@ void Raycaster::process(ProcessContext& ctx) {
                         " but the volume is " + std::to_string(vol->dims().x) + "x" +
                         std::to_string(vol->dims().y) + "x" + std::to_string(vol->dims().z));
     }
+    const std::string shadowMode = shadows.get();
+    if (shadowMode != "none" && !shaded)
+        throw Error("shadows '" + shadowMode + "' need shading 'phong' (shadows dim the diffuse "
+                    "and specular light)");
+    std::shared_ptr<const ShadowMap> smap;
+    std::shared_ptr<const DeepShadowMap> dsm;
+    std::shared_ptr<const ShadowVolume> svol;
+    auto missing = [&](const char* port, const char* producer) {
+        return Error("shadows is '" + shadowMode + "' but the " + port +
+                     " inport has no data (connect a " + producer + ")");
+    };
+    if (shaded && shadowMode == "shadowMap" && !(smap = shadowMap.data()))
+        throw missing("shadowMap", "ShadowMapper");
+    if (shaded && shadowMode == "deepShadowMap" && !(dsm = deepShadowMap.data()))
+        throw missing("deepShadowMap", "DeepShadowMapper");
+    if (shaded && shadowMode == "shadowVolume" && !(svol = shadowVolume.data()))
+        throw missing("shadowVolume", "ShadowVolume");
     glm::ivec2 size = entryRT->size();
     if (!target_) target_ = std::make_shared<RenderTarget>(size);
     else target_->resize(size);
@@ -129,6 +179,17 @@ void Raycaster::process(ProcessContext& ctx) {
         setShadingUniforms(*program, light.get(),
                            {ka.get(), kd.get(), ks.get(), shininess.get()}, camera.get());
         program->setUniform("tfTexelSize", 1.0f / float(kTFResolution));
+        if (shadowMode != "none")
+            setShadowRayUniforms(*program, light.get(), frame.textureToWorld,
+                                 {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});
+        if (smap) {
+            setLightFrameUniforms(*program, smap->frame);
+            program->setUniform("shadowFilterRadius", smap->filterRadius);
+        }
+        if (dsm) {
+            setLightFrameUniforms(*program, dsm->frame);
+            program->setUniform("deepShadowLayers", dsm->layers);
+        }
     }
 
     entryRT->color().bind(0);
@@ -136,6 +197,9 @@ void Raycaster::process(ProcessContext& ctx) {
     vol->texture().bind(2);
     tfData->texture(kTFResolution).bind(3);
     if (grads) grads->texture->bind(4);
+    if (smap) smap->depth->bind(5);
+    if (dsm) dsm->points->bind(5);
+    if (svol) svol->transmittance->bind(5);
     if (countSamples.get()) {
         if (!sampleCounter_) sampleCounter_ = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
         const std::uint32_t zero[2] = {0, 0};

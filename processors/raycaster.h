@@ -8,6 +8,7 @@
 #include "core/gradientvolume.h"
 #include "core/processor.h"
 #include "core/properties.h"
+#include "core/shadowdata.h"
 
 namespace lucent {
 
@@ -39,6 +40,14 @@ namespace lucent {
 ///                 (4, 4, 6, 54, 64 volume fetches); precomputed: one fetch from the
 ///                 gradients inport.
 ///   gradientSource  data (gradient of the volume) | alpha (of the classified opacity).
+///   shadows       none | opaqueRays | alphaRays (a shadow ray per shaded sample) |
+///                 shadowMap | deepShadowMap | shadowVolume (one lookup in the data of the
+///                 inport of that name). Needs shading "phong"; the visibility scales the
+///                 diffuse and specular terms (docs/shadows.md). none compiles shadows out.
+///   shadowSamplingRate  samples per voxel length along shadow rays (0.01..64, default 1).
+///   shadowThreshold  opaqueRays: the opacity that blocks the light (0..1, default 0.5).
+///   shadowBias    voxel lengths between a sample and the point whose visibility it takes
+///                 (0..16, default 1), for every technique: avoids self-shadowing acne.
 ///   countSamples  count the volume samples taken (one atomic add per ray) and report them
 ///                 as the "samples" statistic, for samples-per-second figures; off by
 ///                 default, and compiled out when off.
@@ -58,6 +67,11 @@ public:
     Inport<RenderTarget> exit{"exit", "exit points"};
     Inport<TransferFunction> tf{"tf", "transfer function"};
     Inport<GradientVolume> gradients{"gradients", "precomputed gradients (optional)", true};
+    Inport<ShadowMap> shadowMap{"shadowMap", "shadow map (shadows = shadowMap)", true};
+    Inport<DeepShadowMap> deepShadowMap{"deepShadowMap",
+                                        "deep shadow map (shadows = deepShadowMap)", true};
+    Inport<ShadowVolume> shadowVolume{"shadowVolume", "shadow volume (shadows = shadowVolume)",
+                                      true};
     Outport<RenderTarget> image{"image", "rendered image"};
 
     FloatProperty samplingRate;
@@ -75,6 +89,10 @@ public:
     LightProperty light;
     OptionProperty gradient;
     OptionProperty gradientSource;
+    OptionProperty shadows;
+    FloatProperty shadowSamplingRate;
+    FloatProperty shadowThreshold;
+    FloatProperty shadowBias;
     BoolProperty countSamples;
 
 private:
@@ -88,5 +106,7 @@ private:
 std::vector<OptionProperty::Option> gradientFilterOptions();
 /// GRADIENT_FORWARD .. GRADIENT_FILTERED_SOBEL for a filter key.
 std::string gradientMethodDefine(const std::string& key);
+/// The Raycaster's shadow techniques (the `shadows` property), shared with the reference.
+std::vector<OptionProperty::Option> shadowOptions();
 
 }  // namespace lucent

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/error.h"
 #include "core/reference/referencecache.h"
 #include "core/reference/referencerenderer.h"
 #include "processors/raycaster.h"
@@ -53,6 +54,20 @@ ReferenceRaycaster::ReferenceRaycaster()
       gradientSource("gradientSource", "Gradient of", "data or classified opacity",
                      {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
                      InvalidationLevel::InvalidParameters),
+      shadows("shadows", "Shadows", "Exact shadows: opaque or alpha model of the technique",
+              shadowOptions(), "none", InvalidationLevel::InvalidParameters),
+      shadowSamplingRate("shadowSamplingRate", "Shadow sampling rate",
+                         "Ignored (the reference uses referenceShadowRate)", 1.0f, 0.01f, 64.0f,
+                         InvalidationLevel::InvalidParameters),
+      shadowThreshold("shadowThreshold", "Shadow threshold",
+                      "Opaque shadows: the opacity that blocks the light", 0.5f, 0.0f, 1.0f,
+                      InvalidationLevel::InvalidParameters),
+      shadowBias("shadowBias", "Shadow bias",
+                 "Voxel lengths toward the light before shadows are looked up", 1.0f, 0.0f, 16.0f,
+                 InvalidationLevel::InvalidParameters),
+      referenceShadowRate("referenceShadowRate", "Reference shadow rate",
+                          "Samples per voxel length of the reference's shadow rays", 16.0f, 1.0f,
+                          1024.0f, InvalidationLevel::InvalidParameters),
       countSamples("countSamples", "Count samples", "Ignored (the reference reports no statistic)",
                    false),
       threads("threads", "Threads", "Worker threads (0: all cores)", 0, 0, 64),
@@ -62,11 +77,15 @@ ReferenceRaycaster::ReferenceRaycaster()
     addPort(exit);
     addPort(tf);
     addPort(gradients);
+    addPort(shadowMap);
+    addPort(deepShadowMap);
+    addPort(shadowVolume);
     addPort(image);
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &referenceRate, &referenceGradient, &ertThreshold, &background, &camera, &shading,
              &ambient, &diffuse, &specular, &ka, &kd, &ks, &shininess, &light, &gradient,
-             &gradientSource, &countSamples, &threads, &cache})
+             &gradientSource, &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias,
+             &referenceShadowRate, &countSamples, &threads, &cache})
         addProperty(*p);
 }
 
@@ -91,6 +110,16 @@ void ReferenceRaycaster::process(ProcessContext& ctx) {
                                                            : ReferenceGradientSource::Data;
     scene.gradientMode = referenceGradient.get() == "central" ? ReferenceGradientMode::Central
                                                               : ReferenceGradientMode::Analytic;
+    const std::string& sm = shadows.get();
+    scene.shadows.mode = sm == "none" ? ReferenceShadowMode::None
+                         : (sm == "opaqueRays" || sm == "shadowMap") ? ReferenceShadowMode::Opaque
+                                                                     : ReferenceShadowMode::Alpha;
+    if (sm != "none" && scene.shading != ReferenceShadingMode::Phong)
+        throw Error("shadows '" + sm + "' need shading 'phong' (shadows dim the diffuse and "
+                    "specular light)");
+    scene.shadows.threshold = shadowThreshold.get();
+    scene.shadows.bias = shadowBias.get();
+    scene.shadows.rate = referenceShadowRate.get();
     scene.threads = threads.get() > 0 ? threads.get() : defaultReferenceThreads();
 
     Image img;

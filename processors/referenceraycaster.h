@@ -6,6 +6,7 @@
 #include "core/gradientvolume.h"
 #include "core/processor.h"
 #include "core/properties.h"
+#include "core/shadowdata.h"
 
 namespace lucent {
 
@@ -29,6 +30,12 @@ namespace lucent {
 ///                 the converged "central" filter, for golden tests of the shading alone).
 ///   background, camera, shading, ambient, diffuse, specular, ka, kd, ks, shininess, light,
 ///   gradientSource  as the Raycaster's (docs/shading-model.md).
+///   shadows       as the Raycaster's, with exact shadows: opaqueRays and shadowMap take
+///                 the opaque model (shadowThreshold), alphaRays, deepShadowMap and
+///                 shadowVolume the alpha model (docs/shadows.md).
+///   shadowThreshold, shadowBias  as the Raycaster's; shadowSamplingRate is ignored.
+///   referenceShadowRate  samples per voxel length of the reference's shadow rays (1..1024,
+///                 default 16).
 ///   threads       worker threads (0..64, 0 = all cores); the image does not depend on it.
 ///   cache         read and write the on-disk reference cache (default true).
 class ReferenceRaycaster : public Processor {
@@ -43,6 +50,9 @@ public:
     Inport<RenderTarget> exit{"exit", "exit points (unused: rays are analytic)", true};
     Inport<TransferFunction> tf{"tf", "transfer function"};
     Inport<GradientVolume> gradients{"gradients", "precomputed gradients (unused)", true};
+    Inport<ShadowMap> shadowMap{"shadowMap", "shadow map (unused: shadows are exact)", true};
+    Inport<DeepShadowMap> deepShadowMap{"deepShadowMap", "deep shadow map (unused)", true};
+    Inport<ShadowVolume> shadowVolume{"shadowVolume", "shadow volume (unused)", true};
     Outport<RenderTarget> image{"image", "reference image"};
 
     FloatProperty samplingRate;
@@ -62,6 +72,11 @@ public:
     LightProperty light;
     OptionProperty gradient;
     OptionProperty gradientSource;
+    OptionProperty shadows;
+    FloatProperty shadowSamplingRate;
+    FloatProperty shadowThreshold;
+    FloatProperty shadowBias;
+    FloatProperty referenceShadowRate;
     BoolProperty countSamples;
     IntProperty threads;
     BoolProperty cache;

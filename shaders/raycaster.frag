@@ -5,10 +5,12 @@
 //   GRADIENT_PRECOMPUTED 1: read gradients from the GradientVolume texture
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
 //   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
+//   SHADOW_MODE          SHADOW_NONE .. SHADOW_VOLUME (lib/shadows.glsl), with SHADING only
 //   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
 //   SHADE_FUNCTION       extension point for plugins: a function with shadeBlinnPhong's
-//                        signature (color, world gradient, |g| in voxels, world position),
-//                        defined before including this file (modules/anisotropic does)
+//                        signature (color, world gradient, |g| in voxels, world position,
+//                        light visibility), defined before including this file
+//                        (modules/anisotropic does)
 #include "lib/sampling.glsl"
 #include "lib/compositing.glsl"
 
@@ -27,6 +29,12 @@ layout(binding = 3) uniform sampler1D transferFunction;
 #define GRADIENT_FROM_ALPHA 0
 #endif
 
+uniform vec3 volumeDims;       // voxels per axis
+uniform float samplingRate;    // samples per voxel length
+uniform float ertThreshold;    // early ray termination when accumulated alpha reaches this
+uniform vec4 background;       // straight (not premultiplied) color
+uniform mat4 textureToClip;    // for the depth of the first contributing sample
+
 #if SHADING
 #if GRADIENT_PRECOMPUTED
 layout(binding = 4) uniform sampler3D gradientVolume;
@@ -38,18 +46,13 @@ uniform float tfTexelSize;  // 1 / lookup-table resolution
 #include "lib/gradients.glsl"
 #endif
 #include "lib/shading.glsl"
+uniform mat4 textureToWorld;
+#include "lib/shadows.glsl"
 #ifndef SHADE_FUNCTION
 #define SHADE_FUNCTION shadeBlinnPhong
 #endif
-uniform mat4 textureToWorld;
 uniform mat3 gradientToWorld;  // M^-T diag(dims): voxel-unit gradient to world space
 #endif
-
-uniform vec3 volumeDims;       // voxels per axis
-uniform float samplingRate;    // samples per voxel length
-uniform float ertThreshold;    // early ray termination when accumulated alpha reaches this
-uniform vec4 background;       // straight (not premultiplied) color
-uniform mat4 textureToClip;    // for the depth of the first contributing sample
 
 in vec2 uv;
 layout(location = 0) out vec4 fragColor;
@@ -78,7 +81,14 @@ vec3 shade(vec3 c, vec3 p, float intensity) {
     vec3 g = computeGradient(p);
 #endif
     vec3 x = (textureToWorld * vec4(p, 1.0)).xyz;
-    return SHADE_FUNCTION(c, gradientToWorld * g, length(g), x);
+#if SHADOW_MODE != SHADOW_NONE
+    // Shadowed samples keep their ambient term: skip the visibility where no light arrives
+    // anyway (zero gradient, ambient only).
+    float visibility = length(g) < ZERO_GRADIENT ? 1.0 : lightVisibility(p);
+#else
+    float visibility = 1.0;
+#endif
+    return SHADE_FUNCTION(c, gradientToWorld * g, length(g), x, visibility);
 }
 #endif
 

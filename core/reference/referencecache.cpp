@@ -101,6 +101,13 @@ std::string referenceCacheKey(const ReferenceScene& s) {
         line("light", lightToString(s.light));
         line("gradientSource", s.gradientSource == ReferenceGradientSource::Alpha ? "alpha" : "data");
         line("gradientMode", s.gradientMode == ReferenceGradientMode::Central ? "central" : "analytic");
+        if (s.shadows.mode != ReferenceShadowMode::None) {
+            line("shadows", s.shadows.mode == ReferenceShadowMode::Opaque ? "opaque" : "alpha");
+            if (s.shadows.mode == ReferenceShadowMode::Opaque)
+                line("shadowThreshold", formatDouble(s.shadows.threshold));
+            line("shadowBias", formatDouble(s.shadows.bias));
+            line("shadowRate", formatDouble(s.shadows.rate));
+        }
     }
     return k;
 }

@@ -33,11 +33,15 @@ struct PreparedScene {
     ReferenceField field;
     ReferencePhong phong;
     bool shaded;
+    bool shadowed;
+    ReferenceShadowLight shadowLight;
 
     explicit PreparedScene(const ReferenceScene& s)
         : scene(s), view(makeReferenceView(s.camera, s.volume, s.size)), field(s.volume),
           phong{s.ambient, s.diffuse, s.specular, s.ka, s.kd, s.ks, s.shininess, s.light},
-          shaded(s.shading == ReferenceShadingMode::Phong) {}
+          shaded(s.shading == ReferenceShadingMode::Phong),
+          shadowed(shaded && s.shadows.mode != ReferenceShadowMode::None && (s.diffuse || s.specular)),
+          shadowLight(referenceShadowLight(s.light, view.textureToWorld)) {}
 };
 
 /// a' = 1 - (1 - a)^dt, evaluated as -expm1(dt log1p(-a)) so that small opacities and small
@@ -64,7 +68,10 @@ glm::dvec3 shadeSample(const PreparedScene& p, const glm::dvec3& t, const glm::d
                                      p.scene.gradientMode);
     glm::dvec3 n;
     bool hasNormal = referenceNormal(p.view.normalMatrix, p.field.dims(), g, v, n);
-    return referenceBlinnPhong(p.phong, c, hasNormal ? &n : nullptr, x, v);
+    double visibility = 1.0;
+    if (p.shadowed && hasNormal)
+        visibility = referenceVisibility(p.field, p.scene.tf, p.shadowLight, p.scene.shadows, t);
+    return referenceBlinnPhong(p.phong, c, hasNormal ? &n : nullptr, x, v, visibility);
 }
 
 glm::dvec4 integratePixel(const PreparedScene& p, int x, int y) {
@@ -89,6 +96,7 @@ glm::dvec4 integratePixel(const PreparedScene& p, int x, int y) {
             alpha += w;
             // 1 - A = 0 makes every later weight 0: stopping changes no bit.
             if (1.0 - alpha <= 0.0) break;
+            if (p.shadowed && 1.0 - alpha < 1e-9) break;
         }
     }
     double rest = (1.0 - alpha) * s.background.a;
@@ -137,6 +145,14 @@ void validateReferenceScene(const ReferenceScene& s) {
     if (!std::isfinite(s.ka) || !std::isfinite(s.kd) || !std::isfinite(s.ks))
         throw ValueError("reference: ka, kd and ks must be finite");
     if (!finite(s.background)) throw ValueError("reference: the background must be finite");
+    if (!std::isfinite(s.shadows.rate) || !(s.shadows.rate > 0.0))
+        throw ValueError("reference: shadow rate must be positive and finite, got " +
+                         formatDouble(s.shadows.rate));
+    if (!std::isfinite(s.shadows.bias) || s.shadows.bias < 0.0)
+        throw ValueError("reference: shadow bias must be >= 0 and finite, got " +
+                         formatDouble(s.shadows.bias));
+    if (!std::isfinite(s.shadows.threshold))
+        throw ValueError("reference: shadow threshold must be finite");
     glm::ivec3 d = s.volume.dims();
     if (d.x < 1 || d.y < 1 || d.z < 1) throw ValueError("reference: the volume is empty");
 }

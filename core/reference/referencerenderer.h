@@ -13,6 +13,7 @@
 #include "core/light.h"
 #include "core/reference/referencefield.h"
 #include "core/reference/referenceshading.h"
+#include "core/reference/referenceshadows.h"
 
 namespace lucent {
 
@@ -47,6 +48,10 @@ struct ReferenceScene {
     Light light{};
     ReferenceGradientSource gradientSource = ReferenceGradientSource::Data;
     ReferenceGradientMode gradientMode = ReferenceGradientMode::Analytic;
+    /// Exact shadows (referenceshadows.h), with Phong shading only. With shadows a ray also
+    /// ends once 1 - A < 1e-9, which changes a pixel by less than 1e-9 of its brightest
+    /// sample and saves the shadow rays of samples that cannot be seen.
+    ReferenceShadows shadows{};
     /// Worker threads; <= 0 means defaultReferenceThreads(). The image does not depend on it.
     int threads = defaultReferenceThreads();
 };
@@ -56,7 +61,8 @@ struct ReferenceScene {
 using ReferenceProgress = std::function<void(double fraction)>;
 
 /// Throws ValueError for settings that have no image: size < 1, samplingRate not finite and
-/// positive, shininess negative or not finite, ka/kd/ks or the background not finite.
+/// positive, shininess negative or not finite, ka/kd/ks or the background not finite, a
+/// shadow rate not finite and positive, a shadow bias negative or not finite.
 void validateReferenceScene(const ReferenceScene& scene);
 
 /// The sample count of a path of `lengthVoxels` voxels: n = clamp(ceil(L rate), 1, 2^20).

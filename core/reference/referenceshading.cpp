@@ -28,7 +28,7 @@ double referenceAttenuation(const Light& light, const glm::dvec3& x) {
 
 glm::dvec3 referenceBlinnPhong(const ReferencePhong& m, const glm::dvec3& color,
                                const glm::dvec3* normal, const glm::dvec3& x,
-                               const glm::dvec3& viewVector) {
+                               const glm::dvec3& viewVector, double visibility) {
     const Light& light = m.light;
     glm::dvec3 out(0.0);
     if (m.ambient) out += m.ka * color * glm::dvec3(light.ambient);
@@ -56,7 +56,7 @@ glm::dvec3 referenceBlinnPhong(const ReferencePhong& m, const glm::dvec3& color,
         double spec = std::pow(std::max(glm::dot(n, h), 0.0), m.shininess);
         lit += m.ks * glm::dvec3(light.specular) * spec;
     }
-    return out + att * lit;
+    return out + (att * visibility) * lit;
 }
 
 }  // namespace lucent

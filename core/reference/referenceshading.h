@@ -41,9 +41,10 @@ double referenceAttenuation(const Light& light, const glm::dvec3& x);
 /// with L = normalize(p_L - x) (point) or normalize(d_L) (directional), H = normalize(V + L)
 /// or N when |V + L| < 1e-6, x^0 = 1 (also 0^0). `normal` null: zero gradient, ambient term
 /// only. A point light at the sample itself (|p_L - x| < 1e-12) shines along N. V must be a
-/// unit vector towards the eye.
+/// unit vector towards the eye. `visibility` (the light's visibility at the sample from
+/// referenceshadows.h, 1 without shadows) scales the diffuse and specular terms.
 glm::dvec3 referenceBlinnPhong(const ReferencePhong& m, const glm::dvec3& color,
                                const glm::dvec3* normal, const glm::dvec3& x,
-                               const glm::dvec3& viewVector);
+                               const glm::dvec3& viewVector, double visibility = 1.0);
 
 }  // namespace lucent

@@ -32,8 +32,10 @@ const float ZERO_GRADIENT = 1e-6;
 float safePow(float x, float s) { return s == 0.0 ? 1.0 : pow(max(x, 0.0), s); }
 
 // c: transfer-function color; gradWorld: world-space gradient (pointing to higher values);
-// gradLength: gradient length in voxel units; x: world position of the sample.
-vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x) {
+// gradLength: gradient length in voxel units; x: world position of the sample; visibility:
+// the light's visibility at the sample in [0,1] (lib/shadows.glsl; 1 without shadows), which
+// scales the diffuse and specular terms.
+vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility) {
     vec3 color = vec3(0.0);
 #if SHADE_AMBIENT
     color += ka * c * lightAmbient;
@@ -52,6 +54,7 @@ vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x) {
         att = 1.0 / max(lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d,
                         1e-12);
     }
+    att *= visibility;
 #if SHADE_DIFFUSE
     color += att * kd * c * lightDiffuse * max(dot(N, L), 0.0);
 #endif

@@ -38,59 +38,6 @@ namespace fs = std::filesystem;
 [[maybe_unused]] auto* const kEnvironment =
     ::testing::AddGlobalTestEnvironment(new test::ReferenceCacheEnvironment("e2e"));
 
-/// source -> eep -> raycaster -> gpu, and source -> reference -> cpu, cameras linked.
-struct SideBySide {
-    std::unique_ptr<GLContext> gl = GLContext::create(GLBackend::OSMesa);
-    ShaderManager shaders;
-    std::unique_ptr<Network> net = std::make_unique<Network>();
-    TransferFunctionSource* tf;
-    EntryExitPoints* eep;
-    Raycaster* rc;
-    ReferenceRaycaster* ref;
-    ImageGrab* gpu;
-    ImageGrab* cpu;
-    std::unique_ptr<Evaluator> ev;
-
-    explicit SideBySide(std::unique_ptr<Processor> src) {
-        Processor& source = net->addProcessor(std::move(src), "source");
-        tf = &add<TransferFunctionSource>(*net, "tf");
-        eep = &add<EntryExitPoints>(*net, "eep");
-        rc = &add<Raycaster>(*net, "raycaster");
-        ref = &add<ReferenceRaycaster>(*net, "reference");
-        gpu = &add<ImageGrab>(*net, "gpu");
-        cpu = &add<ImageGrab>(*net, "cpu");
-        net->connect(*source.outport("volume"), eep->volume);
-        net->connect(*source.outport("volume"), rc->volume);
-        net->connect(*source.outport("volume"), ref->volume);
-        net->connect(tf->tf, rc->tf);
-        net->connect(tf->tf, ref->tf);
-        net->connect(eep->entry, rc->entry);
-        net->connect(eep->exit, rc->exit);
-        net->connect(rc->image, gpu->in);
-        net->connect(ref->image, cpu->in);
-        net->link(eep->camera, rc->camera);
-        net->link(eep->camera, ref->camera);
-        ev = std::make_unique<Evaluator>(*net, gl.get(), &shaders);
-    }
-    ~SideBySide() {
-        ev.reset();
-        net.reset();
-        shaders.clear();
-    }
-    void run() {
-        auto rep = ev->evaluate();
-        ASSERT_TRUE(rep.ok()) << (rep.errors.empty() ? "" : rep.errors.front());
-    }
-    /// The GPU at samplingRate 8 without early termination, every shared property copied
-    /// by id onto the reference (what `lucent sweep --reference cpu` does).
-    void configureGpu() {
-        rc->property("samplingRate")->fromString("8");
-        rc->property("ertThreshold")->fromString("1");
-        for (Property* p : rc->properties())
-            if (Property* q = ref->property(p->id())) q->fromString(p->toString());
-    }
-};
-
 void expectFinite(const Image& img) {
     for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v));
 }

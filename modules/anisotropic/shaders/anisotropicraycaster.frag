@@ -7,7 +7,7 @@
 //
 // The loop is reused, not copied: raycaster.frag's SHADE_FUNCTION extension point names the
 // shading function its shade() calls, with shadeBlinnPhong's arguments (TF color, world
-// gradient, |g| in voxel units, world position). The shared library pieces are included first
+// gradient, |g| in voxel units, world position, light visibility). The shared library pieces are included first
 // so shadeAnisotropic can use them; the ShaderManager includes each file once, so
 // raycaster.frag's own includes of them add nothing.
 #include "lib/sampling.glsl"

@@ -62,8 +62,8 @@ vec3 kajiyaKayLit(vec3 c, vec3 T, vec3 L, vec3 V) {
 // Same arguments as shadeBlinnPhong (core lib/shading.glsl), which it blends with:
 //   c_shaded = (1 - blend) BlinnPhong + blend (ka c I_a + att KajiyaKayLit).
 // Zero gradient: ambient only, in both models.
-vec3 shadeAnisotropic(vec3 c, vec3 gradWorld, float gradLength, vec3 x) {
-    vec3 phong = shadeBlinnPhong(c, gradWorld, gradLength, x);
+vec3 shadeAnisotropic(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility) {
+    vec3 phong = shadeBlinnPhong(c, gradWorld, gradLength, x, visibility);
     if (blend <= 0.0 || gradLength < ZERO_GRADIENT) return phong;
     vec3 color = vec3(0.0);
 #if SHADE_AMBIENT
@@ -81,6 +81,7 @@ vec3 shadeAnisotropic(vec3 c, vec3 gradWorld, float gradLength, vec3 x) {
         float d = toLightLength;
         att = 1.0 / (lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d);
     }
+    att *= visibility;
     color += att * kajiyaKayLit(c, fiberTangent(N), L, V);
     return mix(phong, color, blend);
 }

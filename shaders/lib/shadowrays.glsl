@@ -1,0 +1,58 @@
+// Shadow rays in texture space (docs/shadows.md, "Shadow rays"): from a sample toward the
+// light, starting shadowBias voxel lengths away from it, to the light or the box face.
+// Needs lib/sampling.glsl, the samplers `volume` and `transferFunction` and `volumeDims`.
+// Uniforms are set by setShadowRayUniforms (core/shadinguniforms.h).
+#pragma once
+
+uniform int shadowLightIsPoint;  // 1: shadowLight is a position, 0: a direction to the light
+uniform vec3 shadowLight;        // texture space
+uniform float shadowRate;        // samples per voxel length along the shadow ray
+uniform float shadowThreshold;   // opaque rays: the opacity that blocks the light
+uniform float shadowBias;        // voxel lengths between the sample and the ray's start
+
+const int MAX_SHADOW_SAMPLES = 1 << 16;
+// Alpha rays stop once the light is dimmed below this (the rest changes it by less).
+const float SHADOW_MIN_TRANSMITTANCE = 1e-4;
+
+float axisExit(float o, float d) { return d > 0.0 ? (1.0 - o) / d : (d < 0.0 ? -o / d : 1e30); }
+
+// The start of p's shadow ray, its unit-voxel direction u (|u * volumeDims| = 1) and its
+// length in voxel lengths. False when the light is closer than the bias, or the start lies
+// outside the box (nothing can shadow it then: the box is convex).
+bool shadowRay(vec3 p, out vec3 start, out vec3 u, out float lengthVoxels) {
+    start = p;
+    u = vec3(0.0);
+    lengthVoxels = 0.0;
+    vec3 v = shadowLightIsPoint != 0 ? shadowLight - p : shadowLight;
+    float vLen = length(v * volumeDims);
+    if (!(vLen > 1e-12)) return false;  // the light sits on the sample
+    u = v / vLen;
+    float toLight = shadowLightIsPoint != 0 ? vLen : 1e30;
+    if (shadowBias >= toLight) return false;
+    start = p + u * shadowBias;
+    if (any(lessThan(start, vec3(0.0))) || any(greaterThan(start, vec3(1.0)))) return false;
+    float exitAt = min(axisExit(start.x, u.x), min(axisExit(start.y, u.y), axisExit(start.z, u.z)));
+    lengthVoxels = min(exitAt, toLight - shadowBias);
+    return lengthVoxels > 0.0;
+}
+
+// The light's visibility along p's shadow ray (midpoint rule). opaque: 0 once a sample
+// reaches shadowThreshold, else 1. Otherwise the transmittance prod (1 - a_i)^dt.
+float shadowRayVisibility(vec3 p, bool opaque) {
+    vec3 o, u;
+    float len;
+    if (!shadowRay(p, o, u, len)) return 1.0;
+    int n = int(clamp(ceil(len * shadowRate), 1.0, float(MAX_SHADOW_SAMPLES)));
+    float dt = len / float(n);
+    float T = 1.0;
+    for (int i = 0; i < n; ++i) {
+        float a = classify(transferFunction, sampleIntensity(volume, o + u * ((float(i) + 0.5) * dt))).a;
+        if (opaque) {
+            if (a >= shadowThreshold) return 0.0;
+        } else if (a > 0.0) {
+            T *= pow(max(1.0 - a, 0.0), dt);
+            if (T < SHADOW_MIN_TRANSMITTANCE) break;
+        }
+    }
+    return T;
+}

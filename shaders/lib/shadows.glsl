@@ -1,0 +1,107 @@
+// The light's visibility at a sample, by the technique SHADOW_MODE selects (docs/shadows.md):
+//   SHADOW_NONE 0, SHADOW_OPAQUE_RAYS 1, SHADOW_ALPHA_RAYS 2, SHADOW_MAP 3,
+//   SHADOW_DEEP_MAP 4, SHADOW_VOLUME 5.
+// Every technique looks at the point p' = shadowRay's start: the sample moved shadowBias
+// voxel lengths toward the light. Visibility multiplies the diffuse and specular terms.
+// Needs lib/sampling.glsl, `volume`, `transferFunction`, `volumeDims` and, for the map
+// techniques, `textureToWorld`.
+#pragma once
+
+#define SHADOW_NONE 0
+#define SHADOW_OPAQUE_RAYS 1
+#define SHADOW_ALPHA_RAYS 2
+#define SHADOW_MAP 3
+#define SHADOW_DEEP_MAP 4
+#define SHADOW_VOLUME 5
+
+#ifndef SHADOW_MODE
+#define SHADOW_MODE SHADOW_NONE
+#endif
+
+#if SHADOW_MODE != SHADOW_NONE
+#include "lib/shadowrays.glsl"
+#endif
+
+#if SHADOW_MODE == SHADOW_MAP || SHADOW_MODE == SHADOW_DEEP_MAP
+#include "lib/lightspace.glsl"
+#endif
+
+#if SHADOW_MODE == SHADOW_MAP
+layout(binding = 5) uniform sampler2D shadowMapDepth;
+uniform int shadowFilterRadius;  // percentage-closer filter over (2r + 1)^2 texels
+
+float shadowMapVisibility(vec3 start) {
+    vec3 uvd;
+    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+    ivec2 size = textureSize(shadowMapDepth, 0);
+    ivec2 c = clamp(ivec2(floor(uvd.xy * vec2(size))), ivec2(0), size - 1);
+    int r = shadowFilterRadius;
+    float lit = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x) {
+            float occluder = texelFetch(shadowMapDepth, clamp(c + ivec2(x, y), ivec2(0), size - 1), 0).r;
+            lit += uvd.z <= occluder ? 1.0 : 0.0;
+        }
+    float k = float(2 * r + 1);
+    return lit / (k * k);
+}
+#endif
+
+#if SHADOW_MODE == SHADOW_DEEP_MAP
+layout(binding = 5) uniform sampler3D deepShadowPoints;  // RG32F: (depth, T) per layer
+uniform int deepShadowLayers;
+
+// The piecewise-linear transmittance of texel `t` at depth d.
+float deepShadowTexel(ivec2 t, float d) {
+    vec2 prev = vec2(-1e30, 1.0);
+    for (int k = 0; k < deepShadowLayers; ++k) {
+        vec2 cp = texelFetch(deepShadowPoints, ivec3(t, k), 0).rg;
+        if (cp.x >= d) {
+            float span = cp.x - prev.x;
+            if (k == 0 || !(span > 0.0)) return k == 0 ? 1.0 : cp.y;
+            return mix(prev.y, cp.y, clamp((d - prev.x) / span, 0.0, 1.0));
+        }
+        prev = cp;
+    }
+    return prev.y;
+}
+
+// Bilinear between the four texels around the sample (each evaluated at the sample's depth).
+float deepShadowVisibility(vec3 start) {
+    vec3 uvd;
+    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+    ivec2 size = textureSize(deepShadowPoints, 0).xy;
+    vec2 f = uvd.xy * vec2(size) - 0.5;
+    ivec2 i0 = ivec2(floor(f));
+    vec2 w = f - vec2(i0);
+    ivec2 a = clamp(i0, ivec2(0), size - 1), b = clamp(i0 + 1, ivec2(0), size - 1);
+    float t00 = deepShadowTexel(a, uvd.z), t10 = deepShadowTexel(ivec2(b.x, a.y), uvd.z);
+    float t01 = deepShadowTexel(ivec2(a.x, b.y), uvd.z), t11 = deepShadowTexel(b, uvd.z);
+    return mix(mix(t00, t10, w.x), mix(t01, t11, w.x), w.y);
+}
+#endif
+
+#if SHADOW_MODE == SHADOW_VOLUME
+layout(binding = 5) uniform sampler3D shadowVolumeTransmittance;
+#endif
+
+float lightVisibility(vec3 p) {
+#if SHADOW_MODE == SHADOW_NONE
+    return 1.0;
+#elif SHADOW_MODE == SHADOW_OPAQUE_RAYS
+    return shadowRayVisibility(p, true);
+#elif SHADOW_MODE == SHADOW_ALPHA_RAYS
+    return shadowRayVisibility(p, false);
+#else
+    vec3 start, u;
+    float len;
+    if (!shadowRay(p, start, u, len)) return 1.0;
+#if SHADOW_MODE == SHADOW_MAP
+    return shadowMapVisibility(start);
+#elif SHADOW_MODE == SHADOW_DEEP_MAP
+    return deepShadowVisibility(start);
+#else
+    return clamp(texture(shadowVolumeTransmittance, start).r, 0.0, 1.0);
+#endif
+#endif
+}
