@@ -58,4 +58,10 @@ void setLightFrameUniforms(Program& program, const LightFrame& f) {
     program.setUniform("lightExtent", float(f.extent));
 }
 
+void setLightRayUniforms(Program& program, const LightFrame& frame,
+                         const glm::mat4& textureToWorld) {
+    setLightFrameUniforms(program, frame);
+    program.setUniform("worldToTexture", glm::mat4(glm::inverse(glm::dmat4(textureToWorld))));
+}
+
 }  // namespace lucent

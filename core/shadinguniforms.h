@@ -38,5 +38,8 @@ void setShadowRayUniforms(Program& program, const Light& light, const glm::mat4&
                           const ShadowRaySettings& settings);
 /// The uniforms of lib/lightspace.glsl.
 void setLightFrameUniforms(Program& program, const LightFrame& frame);
+/// The uniforms of lib/lightrays.glsl: the light frame and worldToTexture.
+void setLightRayUniforms(Program& program, const LightFrame& frame,
+                         const glm::mat4& textureToWorld);
 
 }  // namespace lucent

@@ -6,6 +6,8 @@
 #include "processors/imagewriter.h"
 #include "processors/raycaster.h"
 #include "processors/referenceraycaster.h"
+#include "processors/shadowmapper.h"
+#include "processors/shadowvolume.h"
 #include "processors/transferfunctionsource.h"
 #include "processors/volumesource.h"
 
@@ -18,6 +20,8 @@ void registerBuiltinProcessors(ProcessorRegistry& r) {
     r.add<Raycaster>();
     r.add<ReferenceRaycaster>();
     r.add<GradientPrecompute>();
+    r.add<ShadowMapper>();
+    r.add<ShadowVolumeProcessor>();
     r.add<ImageWriter>();
 }
 

@@ -9,6 +9,8 @@
 #include "core/io/volumeio.h"
 #include "tests/common/referencecacheenv.h"
 #include "tests/e2e/testscene.h"
+#include "processors/shadowmapper.h"
+#include "processors/shadowvolume.h"
 
 using namespace lucent;
 using namespace lucent::test;
@@ -48,6 +50,15 @@ struct ShadowScene : SideBySide {
         rc->property("shadows")->fromString(mode);
         configureGpu();
     }
+    /// A shadow processor fed by the source and the TF, its light linked with the Raycaster's.
+    template <class P> P& addShadowProcessor(const std::string& name, const std::string& outport) {
+        P& p = add<P>(*net, name);
+        net->connect(*net->processor("source")->outport("volume"), *p.inport("volume"));
+        net->connect(tf->tf, *p.inport("tf"));
+        net->connect(*p.outport(outport), *rc->inport(outport));
+        net->link(*p.property("light"), rc->light);
+        return p;
+    }
     ImageMetrics difference(const char* label) {
         run();
         ImageMetrics m = compareImages(gpu->image, cpu->image);
@@ -86,4 +97,83 @@ TEST(ShadowRaysTest, AlphaRaysMatchTheExactReference) {
 TEST(ShadowRaysTest, OpaqueRaysMatchTheExactReference) {
     ShadowScene s;
     expectMatchesReference(s, "opaqueRays", 0.06);
+}
+
+// Shadow maps approximate the opaque model. Measured RMSE 0.010 at 128^2 with a 1-texel
+// filter against an effect of 0.18; the error falls as the resolution grows.
+TEST(ShadowMapTest, ConvergesToTheOpaqueReference) {
+    ShadowScene s;
+    auto& mapper = s.addShadowProcessor<ShadowMapper>("mapper", "shadowMap");
+    s.net->link(mapper.threshold, *s.rc->property("shadowThreshold"));
+    mapper.filterSize.set(1);
+    mapper.samplingRate.set(4.0f);
+    double previous = 1.0;
+    for (int res : {16, 48, 128}) {
+        mapper.resolution.set(res);
+        s.setShadows("shadowMap");
+        ImageMetrics m = s.difference(("shadow map " + std::to_string(res)).c_str());
+        EXPECT_LT(m.rmse, previous) << res;
+        previous = m.rmse;
+    }
+    EXPECT_LT(previous, 0.02);
+}
+
+// Changing only the filter re-uses the rendered map; a camera move re-runs neither.
+TEST(ShadowMapTest, FilterChangesReuseTheMapAndCameraMovesDoNotRerunIt) {
+    ShadowScene s(16, {16, 16});
+    auto& mapper = s.addShadowProcessor<ShadowMapper>("mapper", "shadowMap");
+    mapper.resolution.set(32);
+    s.setShadows("shadowMap");
+    auto rep = s.ev->evaluate();
+    ASSERT_TRUE(rep.ok());
+    EXPECT_EQ(rep.find("mapper")->stats.at("rendered"), 1.0);
+    mapper.filterSize.set(5);
+    rep = s.ev->evaluate();
+    ASSERT_TRUE(rep.ok());
+    ASSERT_TRUE(rep.find("mapper") && rep.find("mapper")->ran);
+    EXPECT_EQ(rep.find("mapper")->stats.at("rendered"), 0.0);
+    s.eep->camera.fromString("eye=1 0.4 3.4;center=0 0 0;up=0 1 0;fovy=38");
+    rep = s.ev->evaluate();
+    ASSERT_TRUE(rep.ok());
+    EXPECT_FALSE(rep.find("mapper") && rep.find("mapper")->ran);
+    EXPECT_TRUE(rep.find("raycaster") && rep.find("raycaster")->ran);
+}
+
+// The shadow volume approximates the alpha model. Measured RMSE 0.0076 at 32 cells and 0.0025
+// at 64 against an effect of 0.16.
+TEST(ShadowVolumeTest, ConvergesToTheAlphaReference) {
+    ShadowScene s;
+    auto& sv = s.addShadowProcessor<ShadowVolumeProcessor>("shadowVolume", "shadowVolume");
+    sv.samplingRate.set(4.0f);
+    sv.format.set("float32");
+    double previous = 1.0;
+    for (int res : {8, 32, 64}) {
+        sv.resolution.set(res);
+        s.setShadows("shadowVolume");
+        ImageMetrics m = s.difference(("shadow volume " + std::to_string(res)).c_str());
+        EXPECT_LT(m.rmse, previous) << res;
+        previous = m.rmse;
+    }
+    EXPECT_LT(previous, 0.01);
+}
+
+TEST(ShadowVolumeTest, GridFollowsTheVolumeAspect) {
+    EXPECT_EQ(ShadowVolumeProcessor::gridDims({256, 128, 64}, 64), glm::ivec3(64, 32, 16));
+    EXPECT_EQ(ShadowVolumeProcessor::gridDims({181, 217, 181}, 100), glm::ivec3(83, 100, 83));
+    EXPECT_EQ(ShadowVolumeProcessor::gridDims({512, 2, 2}, 8), glm::ivec3(8, 1, 1));
+}
+
+// A technique whose inport is empty, or shadows without shading, is a clear error.
+TEST(ShadowRaysTest, MissingInputsAndUnshadedShadowsAreErrors) {
+    ShadowScene s(8, {8, 8});
+    s.setShadows("shadowVolume");
+    auto rep = s.ev->evaluate();
+    ASSERT_FALSE(rep.ok());
+    EXPECT_NE(rep.errors.front().find("shadowVolume inport has no data"), std::string::npos)
+        << rep.errors.front();
+    s.rc->property("shading")->fromString("none");
+    s.setShadows("alphaRays");
+    rep = s.ev->evaluate();
+    ASSERT_FALSE(rep.ok());
+    EXPECT_NE(rep.errors.front().find("need shading 'phong'"), std::string::npos) << rep.errors.front();
 }

@@ -1,0 +1,44 @@
+#pragma once
+#include <memory>
+
+#include "core/datatypes.h"
+#include "core/processor.h"
+#include "core/properties.h"
+#include "core/shadowdata.h"
+
+namespace lucent {
+
+/// The 3D shadow cache (docs/shadows.md, "Shadow volume"): the light's transmittance from every
+/// cell centre of a grid over the volume, integrated by an alpha shadow ray (the Raycaster's
+/// alphaRays without bias), so the Raycaster (shadows = shadowVolume) needs one trilinear
+/// lookup per sample. It re-runs when the light, the transfer function or the volume changes;
+/// a camera change does not re-run it.
+/// Inports  volume, tf.
+/// Outport  shadowVolume.
+/// Properties:
+///   light         the light (link it with the Raycaster's).
+///   resolution    cells along the volume's longest axis (1..1024, default 128); the other
+///                 axes get cells in proportion to their voxel counts (at least 1).
+///   samplingRate  samples per voxel length along the shadow rays (0.01..64, default 1).
+///   format        float16 (2 bytes per cell, default) | float32.
+class ShadowVolumeProcessor : public Processor {
+    LUCENT_PROCESSOR(ShadowVolumeProcessor, "ShadowVolume", "Lighting",
+                     "Precomputed light transmittance per voxel (3D shadow cache)")
+public:
+    ShadowVolumeProcessor();
+    void process(ProcessContext& ctx) override;
+
+    /// The grid for a volume of `dims` voxels at `resolution` cells along the longest axis.
+    static glm::ivec3 gridDims(glm::ivec3 dims, int resolution);
+
+    Inport<Volume> volume{"volume", "the volume"};
+    Inport<TransferFunction> tf{"tf", "transfer function"};
+    Outport<ShadowVolume> shadowVolume{"shadowVolume", "transmittance to the light per cell"};
+
+    LightProperty light;
+    IntProperty resolution;
+    FloatProperty samplingRate;
+    OptionProperty format;
+};
+
+}  // namespace lucent

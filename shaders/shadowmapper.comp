@@ -1,0 +1,51 @@
+// ShadowMapper: per texel of the light's map, the LightFrame depth of the first point along
+// the texel's ray whose opacity reaches `threshold`, or noOccluder (docs/shadows.md).
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "lib/sampling.glsl"
+#include "lib/lightrays.glsl"
+
+layout(binding = 2) uniform sampler3D volume;
+layout(binding = 3) uniform sampler1D transferFunction;
+layout(binding = 0, r32f) uniform writeonly image2D depthImage;
+
+uniform ivec2 mapSize;
+uniform vec3 volumeDims;
+uniform float samplingRate;  // samples per voxel length
+uniform float threshold;
+uniform float noOccluder;
+
+const int MAX_SAMPLES = 1 << 16;
+const int REFINE_STEPS = 8;  // bisection: the crossing to 1/256 of a step
+
+float alphaAt(vec3 p) { return classify(transferFunction, sampleIntensity(volume, p)).a; }
+
+void main() {
+    ivec2 t = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(t, mapSize))) return;
+    vec2 uv = (vec2(t) + 0.5) / vec2(mapSize);
+    vec3 o, d;
+    float s0, s1;
+    float depth = noOccluder;
+    if (lightRayInVolume(uv, o, d, s0, s1)) {
+        float lengthVoxels = (s1 - s0) * length(d * volumeDims);
+        int n = int(clamp(ceil(lengthVoxels * samplingRate), 1.0, float(MAX_SAMPLES)));
+        float ds = (s1 - s0) / float(n);
+        float below = s0;  // the last depth known to be below the threshold (or the entry)
+        for (int i = 0; i < n; ++i) {
+            float s = s0 + (float(i) + 0.5) * ds;
+            if (alphaAt(o + s * d) >= threshold) {
+                float lo = below, hi = s;
+                for (int k = 0; k < REFINE_STEPS; ++k) {
+                    float mid = 0.5 * (lo + hi);
+                    if (alphaAt(o + mid * d) >= threshold) hi = mid;
+                    else lo = mid;
+                }
+                depth = hi;
+                break;
+            }
+            below = s;
+        }
+    }
+    imageStore(depthImage, t, vec4(depth));
+}
