@@ -75,7 +75,7 @@ std::vector<Processor*> Evaluator::schedule(const std::vector<Processor*>& targe
         if (active.count(p)) throw Error("the network has a cycle through " + p->label());
         active.insert(p);
         for (auto* in : p->inports())
-            if (in->connectedOutport()) visit(in->connectedOutport()->processor());
+            if (in->connectedOutport() && p->usesInport(*in)) visit(in->connectedOutport()->processor());
         active.erase(p);
         done.insert(p);
         order.push_back(p);
@@ -119,7 +119,7 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
 
         std::string upstreamFailure;
         for (auto* in : p->inports()) {
-            if (!in->connectedOutport()) continue;
+            if (!in->connectedOutport() || !p->usesInport(*in)) continue;
             auto it = failedUpstream.find(in->connectedOutport()->processor());
             if (it != failedUpstream.end()) upstreamFailure = it->second;
         }
@@ -132,7 +132,7 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
 
         bool inputsChanged = false;
         for (auto* in : p->inports())
-            if (in->hasChanged()) inputsChanged = true;
+            if (p->usesInport(*in) && in->hasChanged()) inputsChanged = true;
         if (p->isValid() && !inputsChanged) {
             run.note = "valid";
             runs[p] = run;

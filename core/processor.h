@@ -80,6 +80,11 @@ public:
     virtual bool isSink() const { return false; }
     /// True when every required inport has data.
     virtual bool isReady() const;
+    /// Whether the current property values read this inport. The evaluator neither runs
+    /// what feeds an unused inport (for this processor) nor re-runs this processor when that
+    /// data changes: a Raycaster without shadows leaves its shadow-map producer idle. A
+    /// property change that makes an inport used must invalidate the processor.
+    virtual bool usesInport(const InportBase&) const { return true; }
 
     /// GL resources. initialize() runs once before the first process(), with a current context.
     virtual void initialize(ProcessContext&) {}

@@ -39,6 +39,12 @@ public:
     virtual void resetToDefault() = 0;
     virtual bool isDefault() const = 0;
 
+    /// A quality knob sets how finely a processor approximates its model (a sampling rate, a
+    /// map's resolution, an error bound), not what the model is: the converged reference is
+    /// the same for every value, so `lucent sweep` renders it once for all of them.
+    bool isQualityKnob() const { return qualityKnob_; }
+    void setQualityKnob(bool on = true) { qualityKnob_ = on; }
+
     /// Links copy values by their exact text form; only equal types link.
     virtual bool canLinkTo(const Property& other) const;
     void setFrom(const Property& other) { fromString(other.toString()); }
@@ -60,6 +66,7 @@ private:
     std::string description_;
     InvalidationLevel level_;
     Processor* processor_ = nullptr;
+    bool qualityKnob_ = false;
     std::vector<std::pair<int, std::function<void(Property&)>>> observers_;
     int nextObserver_ = 1;
 };

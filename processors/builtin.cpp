@@ -1,6 +1,7 @@
 #include "processors/builtin.h"
 
 #include "core/registry.h"
+#include "processors/deepshadowmapper.h"
 #include "processors/entryexitpoints.h"
 #include "processors/gradientprecompute.h"
 #include "processors/imagewriter.h"
@@ -20,6 +21,7 @@ void registerBuiltinProcessors(ProcessorRegistry& r) {
     r.add<Raycaster>();
     r.add<ReferenceRaycaster>();
     r.add<GradientPrecompute>();
+    r.add<DeepShadowMapper>();
     r.add<ShadowMapper>();
     r.add<ShadowVolumeProcessor>();
     r.add<ImageWriter>();

@@ -16,6 +16,8 @@ GradientPrecompute::GradientPrecompute()
     addPort(gradients);
     addProperty(method);
     addProperty(format);
+    method.setQualityKnob();
+    format.setQualityKnob();
 }
 
 void GradientPrecompute::process(ProcessContext& ctx) {

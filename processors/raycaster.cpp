@@ -106,6 +106,19 @@ Raycaster::Raycaster()
              &specular, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
              &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &countSamples})
         addProperty(*p);
+    samplingRate.setQualityKnob();
+    ertThreshold.setQualityKnob();
+    gradient.setQualityKnob();
+    shadowSamplingRate.setQualityKnob();
+}
+
+bool Raycaster::usesInport(const InportBase& in) const {
+    const bool shaded = shading.get() != "none";
+    if (&in == &gradients) return shaded && gradient.get() == "precomputed";
+    if (&in == &shadowMap) return shaded && shadows.get() == "shadowMap";
+    if (&in == &deepShadowMap) return shaded && shadows.get() == "deepShadowMap";
+    if (&in == &shadowVolume) return shaded && shadows.get() == "shadowVolume";
+    return true;
 }
 
 void Raycaster::initialize(ProcessContext&) { empty_ = std::make_unique<VertexArray>(); }
@@ -161,6 +174,17 @@ void Raycaster::process(ProcessContext& ctx) {
         throw missing("deepShadowMap", "DeepShadowMapper");
     if (shaded && shadowMode == "shadowVolume" && !(svol = shadowVolume.data()))
         throw missing("shadowVolume", "ShadowVolume");
+    // A map made for another light shadows the wrong places: refuse it.
+    auto checkLight = [&](const Light& made, const char* producer) {
+        if (made == light.get()) return;
+        throw Error(std::string("the ") + producer + " was made for the light '" +
+                    lightToString(made) + "' but the raycaster shades with '" +
+                    lightToString(light.get()) + "' (link the " + producer +
+                    "'s light with the raycaster's)");
+    };
+    if (smap) checkLight(smap->light, "ShadowMapper");
+    if (dsm) checkLight(dsm->light, "DeepShadowMapper");
+    if (svol) checkLight(svol->light, "ShadowVolume");
     glm::ivec2 size = entryRT->size();
     if (!target_) target_ = std::make_shared<RenderTarget>(size);
     else target_->resize(size);

@@ -58,6 +58,8 @@ public:
     Raycaster();
     void initialize(ProcessContext& ctx) override;
     void process(ProcessContext& ctx) override;
+    /// gradients only for gradient "precomputed", each shadow inport only for its technique.
+    bool usesInport(const InportBase& in) const override;
 
     /// The feature defines the current properties compile into the shader.
     std::map<std::string, std::string> shaderDefines() const;

@@ -87,6 +87,12 @@ ReferenceRaycaster::ReferenceRaycaster()
              &gradientSource, &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias,
              &referenceShadowRate, &countSamples, &threads, &cache})
         addProperty(*p);
+    samplingRate.setQualityKnob();
+    ertThreshold.setQualityKnob();
+    gradient.setQualityKnob();
+    referenceRate.setQualityKnob();
+    shadowSamplingRate.setQualityKnob();
+    referenceShadowRate.setQualityKnob();
 }
 
 void ReferenceRaycaster::process(ProcessContext& ctx) {

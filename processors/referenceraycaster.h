@@ -44,6 +44,8 @@ class ReferenceRaycaster : public Processor {
 public:
     ReferenceRaycaster();
     void process(ProcessContext& ctx) override;
+    /// Only volume and tf: the reference computes rays, gradients and shadows itself.
+    bool usesInport(const InportBase& in) const override { return &in == &volume || &in == &tf; }
 
     Inport<Volume> volume{"volume", "the volume to render"};
     Inport<RenderTarget> entry{"entry", "entry points (unused: rays are analytic)", true};

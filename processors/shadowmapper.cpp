@@ -27,6 +27,9 @@ ShadowMapper::ShadowMapper()
     addProperty(threshold);
     addProperty(samplingRate);
     addProperty(filterSize);
+    resolution.setQualityKnob();
+    samplingRate.setQualityKnob();
+    filterSize.setQualityKnob();
 }
 
 void ShadowMapper::process(ProcessContext& ctx) {

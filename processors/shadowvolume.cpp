@@ -27,6 +27,9 @@ ShadowVolumeProcessor::ShadowVolumeProcessor()
     addProperty(resolution);
     addProperty(samplingRate);
     addProperty(format);
+    resolution.setQualityKnob();
+    samplingRate.setQualityKnob();
+    format.setQualityKnob();
 }
 
 glm::ivec3 ShadowVolumeProcessor::gridDims(glm::ivec3 dims, int res) {

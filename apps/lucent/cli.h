@@ -71,5 +71,6 @@ int infoCommand(Args& args);
 int compareCommand(Args& args);
 int sweepCommand(Args& args);
 int gradientsCommand(Args& args);
+int benchCommand(Args& args);
 
 }  // namespace lucent::cli

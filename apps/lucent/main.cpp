@@ -19,6 +19,7 @@ const char* kUsage =
     "  compare A B       image error metrics (RMSE, PSNR, SSIM, max, NaN pixels), heat map\n"
     "  sweep NETWORK     render every combination of --vary values; error against time\n"
     "  gradients         each gradient estimator against an analytic gradient\n"
+    "  bench NETWORK     frame times per processor: medians, spreads, GPU memory\n"
     "  help [COMMAND]    this text, or a command's options\n"
     "\n"
     "'lucent COMMAND --help' describes each command.\n";
@@ -54,8 +55,9 @@ int main(int argc, char** argv) {
         if (command == "compare") return lucent::cli::compareCommand(a);
         if (command == "sweep") return lucent::cli::sweepCommand(a);
         if (command == "gradients") return lucent::cli::gradientsCommand(a);
+        if (command == "bench") return lucent::cli::benchCommand(a);
         std::cerr << "lucent: unknown command '" << command
-                  << "' (commands: run, validate, list, info, compare, sweep, gradients, help)\n";
+                  << "' (commands: run, validate, list, info, compare, sweep, gradients, bench, help)\n";
         return 2;
     } catch (const lucent::cli::UsageError& e) {
         std::cerr << "lucent " << command << ": " << e.what() << "\n"

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "apps/lucent/cli.h"
+#include "apps/lucent/frames.h"
 #include "apps/lucent/svgplot.h"
 #include "core/error.h"
 #include "core/evaluator.h"
@@ -55,13 +56,6 @@ const char* kSweepHelp =
 
 constexpr int kMaxConfigs = 10000;
 constexpr int kMaxFrames = 100000;
-
-double median(std::vector<double> v) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::string format(const char* fmt, double v) {
     if (std::isnan(v)) return "nan";
@@ -242,50 +236,6 @@ std::string rootElementName(const std::string& text) {
 
 // ---------------------------------------------------------------------------------------
 
-/// One --vary (or <Vary>): where it came from, so errors point there.
-struct Vary {
-    std::string path;                 // "processor.property"
-    std::vector<std::string> values;
-    std::string origin;               // "file:line" for sweep files, empty for the CLI
-};
-
-/// A problem with a --vary: a usage error on the command line, file:line in a sweep file.
-[[noreturn]] void varyError(const Vary& v, const std::string& msg) {
-    if (v.origin.empty()) throw UsageError("--vary: " + msg);
-    throw Error(v.origin + ": " + msg);
-}
-
-/// "a,b,c" or, with a leading '|', "|a|b|c" (for values that contain commas).
-std::vector<std::string> splitValues(const std::string& list) {
-    char sep = ',';
-    std::string body = list;
-    if (!body.empty() && body.front() == '|') {
-        sep = '|';
-        body.erase(0, 1);
-    }
-    std::vector<std::string> out;
-    for (auto& part : split(body, sep)) out.push_back(trim(part));
-    return out;
-}
-
-Vary makeVary(const std::string& path, const std::string& list, const std::string& origin) {
-    Vary v{trim(path), splitValues(list), origin};
-    if (v.path.empty()) varyError(v, "empty property name before '='");
-    if (trim(list).empty() || trim(list) == "|") varyError(v, "'" + v.path + "' has no values");
-    for (auto& val : v.values)
-        if (val.empty())
-            varyError(v, "'" + v.path + "=" + list + "' has an empty value (separate values by ',' "
-                         "or start with '|' to separate them by '|')");
-    return v;
-}
-
-Vary parseVaryOption(const std::string& spec) {
-    auto eq = spec.find('=');
-    if (eq == std::string::npos)
-        throw UsageError("--vary '" + spec + "': expected processor.property=value1,value2,...");
-    return makeVary(spec.substr(0, eq), spec.substr(eq + 1), {});
-}
-
 struct SweepFile {
     fs::path network;
     std::string networkOrigin;
@@ -372,16 +322,6 @@ std::string slug(const std::string& s, std::size_t maxLen) {
     // "." and ".." are no folder names of ours.
     if (out.empty() || out.find_first_not_of('.') == std::string::npos) out = "v";
     return out;
-}
-
-/// Properties that set how finely the GPU path approximates the model, not what the model
-/// is: the converged reference is the same for every value, so it is rendered once.
-bool isQualityKnob(const Property& p) {
-    static const std::set<std::string> kRaycasterKnobs = {"samplingRate", "ertThreshold",
-                                                          "gradient", "referenceRate"};
-    const std::string& type = p.processor()->info().type;
-    if (type == "Raycaster" || type == "ReferenceRaycaster") return kRaycasterKnobs.count(p.id()) > 0;
-    return type == "GradientPrecompute";
 }
 
 /// The network with every Raycaster replaced by a ReferenceRaycaster of the same name, with
@@ -592,23 +532,9 @@ int sweepCommand(Args& args) {
     std::map<std::string, int> idUses;
     std::vector<bool> quality;
     for (auto& v : varies) {
-        Property* prop = nullptr;
-        try {
-            prop = &base->findProperty(v.path);
-        } catch (const Error& e) {
-            varyError(v, e.what());
-        }
-        std::string saved = prop->toString();
-        for (auto& val : v.values) {
-            try {
-                prop->fromString(val);
-            } catch (const ValueError& e) {
-                varyError(v, std::string(e.what()) + " (allowed: " + prop->constraints() + ")");
-            }
-        }
-        prop->fromString(saved);
-        quality.push_back(isQualityKnob(*prop));
-        ++idUses[prop->id()];
+        Property& prop = checkVary(*base, v);
+        quality.push_back(prop.isQualityKnob());
+        ++idUses[prop.id()];
     }
     long long combos = 1;
     for (auto& v : varies) {
@@ -740,23 +666,9 @@ int sweepCommand(Args& args) {
         }
 
         // Timed frames: what a camera move re-runs, up to the sinks' inputs (no file writing).
-        std::vector<Processor*> targets;
-        for (auto* s : ev.sinks())
-            for (auto* in : s->inports())
-                if (auto* out = in->connectedOutport())
-                    if (std::find(targets.begin(), targets.end(), out->processor()) == targets.end())
-                        targets.push_back(out->processor());
-        std::vector<Processor*> moving;
-        for (auto& p : net->processors())
-            for (auto* prop : p->properties())
-                if (dynamic_cast<CameraProperty*>(prop)) {
-                    moving.push_back(p.get());
-                    break;
-                }
-        // Without a camera nothing would re-run: time everything below the sources instead.
-        if (moving.empty())
-            for (auto* p : ev.schedule(targets))
-                if (!p->inports().empty()) moving.push_back(p);
+        FramePlan plan = planFrames(*net, ev);
+        const std::vector<Processor*>& targets = plan.targets;
+        const std::vector<Processor*>& moving = plan.moving;
         std::vector<double> wall, gpu;
         std::string frameError;
         for (int f = 0; f < frameCount && frameError.empty(); ++f) {

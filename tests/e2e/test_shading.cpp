@@ -121,11 +121,16 @@ TEST(ShadingTest, PrecomputedGradientsMatchOnTheFlyAndAreReusedAcrossCameraMoves
     pre.method.set("central");
     s.rc->gradient.set("central");
     auto rep = s.run();
-    EXPECT_TRUE(rep.find("gradients")->ran) << "connected, so scheduled";
+    EXPECT_FALSE(rep.find("gradients")->ran) << "connected but unused: not evaluated";
     Image onTheFly = s.grab->image;
     s.rc->gradient.set("precomputed");
     rep = s.run();
+    EXPECT_TRUE(rep.find("gradients")->ran) << "used now";
+    s.rc->ks.set(0.5f);
+    rep = s.run();
     EXPECT_FALSE(rep.find("gradients")->ran) << "a raycaster change must not recompute gradients";
+    s.rc->ks.set(1.0f);
+    rep = s.run();
     // Trilinear interpolation of per-voxel gradients is not the gradient at the sample, so the
     // images differ slightly; both are the same shading of nearly the same normals.
     double sq = 0.0;

@@ -24,6 +24,14 @@ constexpr const char* kCornellTF =
     "0 0 0 0 0; 0.15 0 0 0 0; 0.25 1 0.25 0.2 0.5; 0.5 0.25 1 0.3 0.5; 0.75 0.9 0.9 0.85 0.5; "
     "1 1 0.9 0.4 0.9";
 constexpr const char* kCornellCamera = "eye=0.3 0.4 3.4;center=0 0 0;up=0 1 0;fovy=38";
+// Under the ceiling, inside the volume: the light maps take their omnidirectional frame.
+constexpr const char* kBoxLight =
+    "type=point;position=-0.2 0.7 0.4;ambient=0.15 0.15 0.15;diffuse=1 1 1;"
+    "specular=0.3 0.3 0.3;attenuation=1 0 0";
+// Above the walls' opacity (0.5), below the sphere's (0.9): only the sphere blocks the light
+// in the opaque model.
+constexpr const char* kThreshold = "0.7";
+// From above the box: the ceiling shadows most of the inside.
 constexpr const char* kSideLight =
     "type=directional;position=0.6 1 0.5;ambient=0.2 0.2 0.2;diffuse=0.9 0.9 0.9;"
     "specular=0.3 0.3 0.3;attenuation=1 0 0";
@@ -36,7 +44,8 @@ struct ShadowScene : SideBySide {
         tf->keys.fromString(kCornellTF);
         eep->camera.fromString(kCornellCamera);
         rc->property("shading")->fromString("phong");
-        rc->property("light")->fromString(kSideLight);
+        rc->property("light")->fromString(kBoxLight);
+        rc->property("shadowThreshold")->fromString(kThreshold);
         rc->property("shadowSamplingRate")->fromString("4");
         configureGpu();
     }
@@ -56,7 +65,7 @@ struct ShadowScene : SideBySide {
         net->connect(*net->processor("source")->outport("volume"), *p.inport("volume"));
         net->connect(tf->tf, *p.inport("tf"));
         net->connect(*p.outport(outport), *rc->inport(outport));
-        net->link(*p.property("light"), rc->light);
+        net->link(rc->light, *p.property("light"));  // p takes the Raycaster's light
         return p;
     }
     ImageMetrics difference(const char* label) {
@@ -86,25 +95,38 @@ void expectMatchesReference(ShadowScene& s, const std::string& mode, double frac
     EXPECT_LT(m.rmse, fraction * effect);
 }
 
-// Measured RMSE 8e-4 against an effect of 0.16.
+// Measured RMSE 2.5e-3 against an effect of 0.09.
 TEST(ShadowRaysTest, AlphaRaysMatchTheExactReference) {
     ShadowScene s;
-    expectMatchesReference(s, "alphaRays", 0.02);
+    expectMatchesReference(s, "alphaRays", 0.05);
 }
 
-// Measured 3.8e-3 against 0.18: the binary test flips where the float and double fields cross
+// A directional light from above: the ceiling shadows the box, light falls in through its
+// open front (orthographic frames for the maps). Measured RMSE 8e-4 (rays) and 2.6e-3 (shadow
+// volume, 64 cells) against effects of 0.16 and 0.18.
+TEST(ShadowRaysTest, DirectionalLightMatchesTheExactReference) {
+    ShadowScene s;
+    s.rc->property("light")->fromString(kSideLight);
+    expectMatchesReference(s, "alphaRays", 0.02);
+    auto& sv = s.addShadowProcessor<ShadowVolumeProcessor>("shadowVolume", "shadowVolume");
+    sv.resolution.set(64);
+    sv.samplingRate.set(4.0f);
+    expectMatchesReference(s, "shadowVolume", 0.05);
+}
+
+// Measured 3.2e-3 against 0.07: the binary test flips where the float and double fields cross
 // the threshold at slightly different points.
 TEST(ShadowRaysTest, OpaqueRaysMatchTheExactReference) {
     ShadowScene s;
-    expectMatchesReference(s, "opaqueRays", 0.06);
+    expectMatchesReference(s, "opaqueRays", 0.1);
 }
 
-// Shadow maps approximate the opaque model. Measured RMSE 0.010 at 128^2 with a 1-texel
-// filter against an effect of 0.18; the error falls as the resolution grows.
+// Shadow maps approximate the opaque model. Measured RMSE 0.046, 0.023, 0.0088 at 16^2, 48^2
+// and 128^2 with a 1-texel filter (octahedral map of the point light inside the box).
 TEST(ShadowMapTest, ConvergesToTheOpaqueReference) {
     ShadowScene s;
     auto& mapper = s.addShadowProcessor<ShadowMapper>("mapper", "shadowMap");
-    s.net->link(mapper.threshold, *s.rc->property("shadowThreshold"));
+    s.net->link(*s.rc->property("shadowThreshold"), mapper.threshold);
     mapper.filterSize.set(1);
     mapper.samplingRate.set(4.0f);
     double previous = 1.0;
@@ -139,8 +161,8 @@ TEST(ShadowMapTest, FilterChangesReuseTheMapAndCameraMovesDoNotRerunIt) {
     EXPECT_TRUE(rep.find("raycaster") && rep.find("raycaster")->ran);
 }
 
-// The shadow volume approximates the alpha model. Measured RMSE 0.0076 at 32 cells and 0.0025
-// at 64 against an effect of 0.16.
+// The shadow volume approximates the alpha model. Measured RMSE 0.059, 0.013, 0.0057 at 8, 32
+// and 64 cells.
 TEST(ShadowVolumeTest, ConvergesToTheAlphaReference) {
     ShadowScene s;
     auto& sv = s.addShadowProcessor<ShadowVolumeProcessor>("shadowVolume", "shadowVolume");
@@ -176,4 +198,21 @@ TEST(ShadowRaysTest, MissingInputsAndUnshadedShadowsAreErrors) {
     rep = s.ev->evaluate();
     ASSERT_FALSE(rep.ok());
     EXPECT_NE(rep.errors.front().find("need shading 'phong'"), std::string::npos) << rep.errors.front();
+}
+
+// A shadow map made for another light than the one shading would shadow the wrong places.
+TEST(ShadowMapTest, AMapForAnotherLightIsRefused) {
+    ShadowScene s(8, {8, 8});
+    auto& mapper = add<ShadowMapper>(*s.net, "mapper");
+    s.net->connect(*s.net->processor("source")->outport("volume"), mapper.volume);
+    s.net->connect(s.tf->tf, mapper.tf);
+    s.net->connect(mapper.shadowMap, s.rc->shadowMap);
+    s.setShadows("shadowMap");
+    auto rep = s.ev->evaluate();
+    ASSERT_FALSE(rep.ok());
+    EXPECT_NE(rep.errors.front().find("link the ShadowMapper's light with the raycaster's"),
+              std::string::npos)
+        << rep.errors.front();
+    mapper.light.setFrom(s.rc->light);
+    EXPECT_TRUE(s.ev->evaluate().ok());
 }

@@ -1,0 +1,65 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "core/datatypes.h"
+#include "core/deepshadow.h"
+#include "core/gl/glbuffer.h"
+#include "core/processor.h"
+#include "core/properties.h"
+#include "core/shadowdata.h"
+
+namespace lucent {
+
+/// Deep shadow map (Lokovic and Veach 2000, on the GPU after Hadwiger et al. 2006; see
+/// docs/deepshadowmaps.md): per texel of the light's map (core/lightframe.h), the
+/// transmittance along the texel's ray as a piecewise-linear function of depth, compressed to
+/// control points that stay within `errorBound` of the sampled function. One compute-shader
+/// invocation per texel (shaders/deepshadowmapper.comp); the Raycaster reads it with
+/// shadows = deepShadowMap. Depends on the volume, the transfer function and the light only:
+/// a camera change does not re-run it.
+/// Inports  volume, tf.
+/// Outport  deepShadowMap: RG32F 3D texture resolution x resolution x layers, (depth, T) per
+///          layer, unused layers (DeepShadowMap::kUnused, last T); overflowTexels counts the
+///          texels whose layers ran out.
+/// Properties:
+///   light         the light (link it with the Raycaster's).
+///   resolution    texels per side of the map (1..4096, default 256).
+///   layers        control points per texel (1..64, default 16): 8 bytes per texel each.
+///   errorBound    largest transmittance error at the samples (0..1, default 0.01). Where
+///                 the layers run out first, the first layers - 1 points are kept and the
+///                 last layer takes the ray's final (depth, T), exact at and beyond the end
+///                 of the ray; the texel is counted (statistic "overflowTexels"). 0 keeps
+///                 every sample that is not on a line with its neighbours, capped by layers.
+///   samplingRate  samples per voxel length along the light's rays (0.01..64, default 1).
+/// Statistics: overflowTexels, maxPointsUsed (the most layers a texel filled),
+///   texelsInVolume (texels whose ray crosses the volume's box).
+class DeepShadowMapper : public Processor {
+    LUCENT_PROCESSOR(DeepShadowMapper, "DeepShadowMapper", "Lighting",
+                     "Deep shadow map: compressed transmittance along the light's rays")
+public:
+    DeepShadowMapper();
+    void process(ProcessContext& ctx) override;
+
+    Inport<Volume> volume{"volume", "the volume"};
+    Inport<TransferFunction> tf{"tf", "transfer function"};
+    Outport<DeepShadowMap> deepShadowMap{"deepShadowMap", "deep shadow map"};
+    LightProperty light;
+    IntProperty resolution;
+    IntProperty layers;
+    FloatProperty errorBound;
+    FloatProperty samplingRate;
+
+    /// For tests and diagnostics, not a property (neither saved nor shown): while set, each
+    /// run also reads back the sampled transmittance it compressed, per texel (index
+    /// x + y * resolution) the samples (depth, T) from the box entry (empty: the ray misses)
+    /// and whether the texel overflowed.
+    bool captureSamples = false;
+    std::vector<std::vector<DeepShadowPoint>> capturedSamples;
+    std::vector<bool> capturedOverflowed;
+
+private:
+    std::unique_ptr<Buffer> counters_;
+};
+
+}  // namespace lucent

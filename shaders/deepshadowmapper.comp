@@ -1,0 +1,155 @@
+// DeepShadowMapper (docs/deepshadowmaps.md): one invocation per texel of the light's map
+// samples the transmittance along the texel's ray (lib/lightrays.glsl) with the midpoint rule
+// of lib/shadowrays.glsl and compresses it on the fly to at most `layers` control points
+// (depth, T) with the greedy algorithm of Lokovic and Veach. The CPU mirror is
+// core/deepshadow.cpp (sampleTransmittance, compressTransmittance): keep the two in step.
+// DSM_CAPTURE 1 also writes every sample to capturedSamples, for the tests.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "lib/sampling.glsl"
+#include "lib/lightrays.glsl"
+
+layout(binding = 0) uniform sampler3D volume;
+layout(binding = 1) uniform sampler1D transferFunction;
+layout(binding = 0, rg32f) uniform writeonly image3D points;  // texel (x, y, k) = point k
+layout(std430, binding = 0) buffer Counters {
+    uint overflowTexels;  // texels whose points did not fit the layers
+    uint maxPointsUsed;   // the most layers a texel filled
+    uint texelsInVolume;  // texels whose ray crosses the volume
+};
+#if DSM_CAPTURE
+layout(std430, binding = 1) buffer CapturedSamples { vec2 capturedSamples[]; };
+// Per texel the number of samples, | 0x80000000 when the texel overflowed.
+layout(std430, binding = 2) buffer CapturedCounts { uint capturedCounts[]; };
+uniform int captureStride;  // samples per texel in capturedSamples
+#endif
+
+uniform ivec2 mapSize;
+uniform int layers;
+uniform float errorBound;
+uniform float samplingRate;  // samples per voxel length
+uniform vec3 volumeDims;
+
+const float UNUSED = 3.0e38;  // DeepShadowMap::kUnused
+const float NO_SLOPE = 3.0e38;
+const int MAX_STEPS = 1 << 16;
+
+// Per invocation (initialized: Mesa warns about globals read before main assigns them).
+ivec2 texel = ivec2(0);
+float e = 0.0;            // the error bound, >= 0
+int stored = 0;           // layers written
+float lastT = 1.0;        // T of the last point written
+bool overflowed = false;  // a point found no layer
+
+// Appends a control point, with compressTransmittance's two rules: a point with T = 1
+// replaces a first point with T = 1, and a last point with the T of the one before is left
+// out. A point beyond the layers marks the texel overflowed.
+void storePoint(vec2 p, bool last) {
+    if (last && stored > 0 && p.y == lastT) return;
+    if (stored == 1 && lastT == 1.0 && p.y == 1.0) {
+        imageStore(points, ivec3(texel, 0), vec4(p, 0.0, 0.0));
+        return;
+    }
+    if (stored == layers) {
+        overflowed = true;
+        return;
+    }
+    imageStore(points, ivec3(texel, stored), vec4(p, 0.0, 0.0));
+    ++stored;
+    lastT = p.y;
+}
+
+// The values a line may take at a sample of transmittance T.
+vec2 band(float T) {
+    float t = clamp(T, 0.0, 1.0);
+    return vec2(max(t - e, 0.0), min(t + e, 1.0));
+}
+
+// The end of the segment from `origin` at sample s: the slope to s itself, kept in [lo, hi].
+vec2 segmentEnd(vec2 origin, vec2 s, float lo, float hi) {
+    float dd = s.x - origin.x;
+    float slope = clamp((clamp(s.y, 0.0, 1.0) - origin.y) / dd, lo, hi);
+    vec2 b = band(s.y);
+    return vec2(s.x, clamp(origin.y + slope * dd, b.x, b.y));
+}
+
+void main() {
+    texel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(texel, mapSize))) return;
+    e = max(errorBound, 0.0);
+#if DSM_CAPTURE
+    int captureBase = (texel.y * mapSize.x + texel.x) * captureStride;
+    uint captured = 0u;
+#endif
+
+    vec3 o, d;
+    float s0, s1;
+    if (lightRayInVolume((vec2(texel) + 0.5) / vec2(mapSize), o, d, s0, s1)) {
+        atomicAdd(texelsInVolume, 1u);
+        float L = (s1 - s0) * length(d * volumeDims);  // voxel lengths
+        int n = int(clamp(ceil(L * samplingRate), 1.0, float(MAX_STEPS)));
+        float h = (s1 - s0) / float(n);
+        float dt = L / float(n);
+
+        vec2 origin = vec2(s0, 1.0);
+        storePoint(origin, false);
+        float lo = -NO_SLOPE, hi = NO_SLOPE;  // feasible slopes from the origin
+        vec2 lastSample = origin;             // the last sample on the open segment
+        bool open = false;                    // the segment from the origin has a sample
+        vec2 s = origin;
+#if DSM_CAPTURE
+        if (captureStride > 0) capturedSamples[captureBase] = s;
+        captured = 1u;
+#endif
+        float T = 1.0;
+        for (int i = 0; i < n; ++i) {
+            float a = classify(transferFunction,
+                               sampleIntensity(volume, o + d * (s0 + (float(i) + 0.5) * h))).a;
+            if (a > 0.0) T *= pow(max(1.0 - a, 0.0), dt);
+            s = vec2(s0 + float(i + 1) * h, T);
+#if DSM_CAPTURE
+            if (int(captured) < captureStride) capturedSamples[captureBase + int(captured)] = s;
+            ++captured;
+#endif
+            if (overflowed) continue;  // only the final T is still needed
+            float dd = s.x - origin.x;
+            if (!(dd > 0.0)) continue;
+            vec2 b = band(s.y);
+            float l = max(lo, (b.x - origin.y) / dd);
+            float u = min(hi, (b.y - origin.y) / dd);
+            if (open && !(l <= u)) {
+                // s cannot join the segment: end it at the last sample that did.
+                origin = segmentEnd(origin, lastSample, lo, hi);
+                storePoint(origin, false);
+                if (overflowed) continue;
+                lo = -NO_SLOPE;
+                hi = NO_SLOPE;
+                open = false;
+                dd = s.x - origin.x;
+                if (!(dd > 0.0)) continue;
+                l = (b.x - origin.y) / dd;
+                u = (b.y - origin.y) / dd;
+            }
+            lo = l;
+            hi = u;
+            lastSample = s;
+            open = true;
+        }
+        if (!overflowed && open) storePoint(segmentEnd(origin, lastSample, lo, hi), true);
+        if (overflowed) {
+            // The layers ran out: the last one takes the ray's final sample, so the function
+            // ends right; the segment before it may miss the bound.
+            s.y = clamp(s.y, 0.0, 1.0);
+            imageStore(points, ivec3(texel, layers - 1), vec4(s, 0.0, 0.0));
+            stored = layers;
+            lastT = s.y;
+            atomicAdd(overflowTexels, 1u);
+        }
+    }
+    for (int k = stored; k < layers; ++k)
+        imageStore(points, ivec3(texel, k), vec4(UNUSED, lastT, 0.0, 0.0));
+    atomicMax(maxPointsUsed, uint(stored));
+#if DSM_CAPTURE
+    capturedCounts[texel.y * mapSize.x + texel.x] = captured | (overflowed ? 0x80000000u : 0u);
+#endif
+}
