@@ -28,17 +28,21 @@ struct ShadowMap {
 };
 
 /// DeepShadowMapper: per texel a piecewise-linear transmittance T(depth) along the texel's
-/// ray, as up to `layers` control points (depth, T) in layers 0, 1, ... of an RG32F 3D
-/// texture (texel (x, y, k) = point k). Depths increase; T is 1 before the first point and
-/// the last point's value after it. Unused layers hold (kUnused, T of the last point).
+/// ray, as up to `layers` control points (depth, T) in an RG32F 3D texture of size
+/// (layers, size.x, size.y): texel (k, x, y) = point k of map texel (x, y), so one texel's
+/// points lie together in memory. Depths increase; T is 1 before the first point and the
+/// last point's value after it. Unused layers hold (kUnused, T of the last point).
 struct DeepShadowMap {
     static constexpr float kUnused = 3.0e38f;
-    std::shared_ptr<Texture3D> points;  // RG32F, size.x * size.y * layers, nearest
+    std::shared_ptr<Texture3D> points;  // RG32F, layers x size.x x size.y, nearest
     LightFrame frame;
     Light light;
     glm::ivec2 size{0};
     int layers = 0;
     float errorBound = 0.0f;
+    /// The Raycaster's lookup: bilinear between the four texels around a sample (smooth
+    /// shadow edges, four searches) or the nearest texel (one search).
+    bool bilinear = true;
     /// Texels whose transmittance needed more control points than `layers` (their last
     /// segment runs straight to the end of the ray and may exceed the bound).
     std::int64_t overflowTexels = 0;

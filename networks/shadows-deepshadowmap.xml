@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The Colin27 MRI with a deep shadow map: per texel of the light's map, the transmittance along its ray as a piecewise-linear function within 0.01 of the sampled one, in 16 layers; one lookup per sample, camera moves re-use it (docs/shadows.md, docs/deepshadowmaps.md). -->
+<!-- The Colin27 MRI with a deep shadow map: per texel of the light's map, the transmittance along its ray as a piecewise-linear function within 0.01 of the sampled one, in 16 layers; one nearest-texel lookup per sample, camera moves re-use it (docs/shadows.md, docs/deepshadowmaps.md). -->
 <LucentNetwork version="1">
     <Settings imageSize="512 512"/>
     <Processor type="VolumeSource" name="source">
@@ -21,6 +21,7 @@
         <Property id="layers" value="16"/>
         <Property id="errorBound" value="0.01"/>
         <Property id="samplingRate" value="1"/>
+        <Property id="filter" value="nearest"/>
         <MetaData position="260 120"/>
     </Processor>
     <Processor type="Raycaster" name="raycaster">

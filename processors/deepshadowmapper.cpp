@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/gl/shadermanager.h"
 #include "core/lightframe.h"
+#include "core/strutil.h"
 #include "core/scene.h"
 #include "core/shadinguniforms.h"
 
@@ -28,7 +29,10 @@ DeepShadowMapper::DeepShadowMapper()
                  "Largest transmittance error of the compression (layers permitting)", 0.01f,
                  0.0f, 1.0f),
       samplingRate("samplingRate", "Sampling rate",
-                   "Samples per voxel length along the light's rays", 1.0f, 0.01f, 64.0f) {
+                   "Samples per voxel length along the light's rays", 1.0f, 0.01f, 64.0f),
+      filter("filter", "Lookup filter", "The Raycaster's lookup: bilinear or nearest texel",
+             {{"bilinear", "Bilinear (four texels)"}, {"nearest", "Nearest texel"}},
+             "bilinear") {
     addPort(volume);
     addPort(tf);
     addPort(deepShadowMap);
@@ -37,9 +41,10 @@ DeepShadowMapper::DeepShadowMapper()
     addProperty(layers);
     addProperty(errorBound);
     addProperty(samplingRate);
+    addProperty(filter);
     // How finely the map approximates the exact alpha shadows, not what they are.
     for (Property* p :
-         std::initializer_list<Property*>{&resolution, &layers, &errorBound, &samplingRate})
+         std::initializer_list<Property*>{&resolution, &layers, &errorBound, &samplingRate, &filter})
         p->setQualityKnob();
 }
 
@@ -50,14 +55,31 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     const int nLayers = layers.get();
     const glm::mat4 textureToWorld = volumeTextureToWorld(*vol);
     const glm::vec3 dims(vol->dims());
+    const bool bilinear = filter.get() == "bilinear";
+
+    // Only the lookup filter changed: the computed map stays valid.
+    const std::string key = lightToString(light.get()) + "|" + std::to_string(res) + "|" +
+                            std::to_string(nLayers) + "|" + formatFloat(errorBound.get()) + "|" +
+                            formatFloat(samplingRate.get());
+    if (computed_ && !captureSamples && !volume.hasChanged() && !tf.hasChanged() &&
+        key == computedFor_) {
+        auto same = std::make_shared<DeepShadowMap>(*computed_);
+        same->bilinear = bilinear;
+        for (auto& [k, v] : computedStats_) ctx.stats[k] = v;
+        ctx.stats["computed"] = 0.0;
+        computed_ = same;
+        deepShadowMap.setData(std::move(same));
+        return;
+    }
 
     auto out = std::make_shared<DeepShadowMap>();
+    out->bilinear = bilinear;
     out->frame = makeLightFrame(light.get(), glm::dmat4(textureToWorld));
     out->light = light.get();
     out->size = glm::ivec2(res);
     out->layers = nLayers;
     out->errorBound = errorBound.get();
-    out->points = std::make_shared<Texture3D>(glm::ivec3(res, res, nLayers), GL_RG32F, GL_RG,
+    out->points = std::make_shared<Texture3D>(glm::ivec3(nLayers, res, res), GL_RG32F, GL_RG,
                                               GL_FLOAT, nullptr);
     out->points->setFilter(GL_NEAREST, GL_NEAREST);
 
@@ -108,6 +130,9 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     ctx.stats["overflowTexels"] = double(words[0]);
     ctx.stats["maxPointsUsed"] = double(words[1]);
     ctx.stats["texelsInVolume"] = double(words[2]);
+    computedStats_ = ctx.stats;
+    ctx.stats["computed"] = 1.0;
+    computedFor_ = key;
 
     capturedSamples.clear();
     capturedOverflowed.clear();
@@ -133,6 +158,7 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
             }
         }
     }
+    computed_ = out;
     deepShadowMap.setData(std::move(out));
 }
 

@@ -1,5 +1,7 @@
 #pragma once
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/datatypes.h"
@@ -19,8 +21,8 @@ namespace lucent {
 /// shadows = deepShadowMap. Depends on the volume, the transfer function and the light only:
 /// a camera change does not re-run it.
 /// Inports  volume, tf.
-/// Outport  deepShadowMap: RG32F 3D texture resolution x resolution x layers, (depth, T) per
-///          layer, unused layers (DeepShadowMap::kUnused, last T); overflowTexels counts the
+/// Outport  deepShadowMap: RG32F 3D texture layers x resolution x resolution, (depth, T) at
+///          (layer, x, y), unused layers (DeepShadowMap::kUnused, last T); overflowTexels counts the
 ///          texels whose layers ran out.
 /// Properties:
 ///   light         the light (link it with the Raycaster's).
@@ -32,6 +34,9 @@ namespace lucent {
 ///                 of the ray; the texel is counted (statistic "overflowTexels"). 0 keeps
 ///                 every sample that is not on a line with its neighbours, capped by layers.
 ///   samplingRate  samples per voxel length along the light's rays (0.01..64, default 1).
+///   filter        the Raycaster's lookup: bilinear (default: between the four texels around
+///                 a sample) | nearest (one texel, about a quarter of the lookup's cost).
+///                 Changing it alone re-uses the computed map (statistic "computed" 0).
 /// Statistics: overflowTexels, maxPointsUsed (the most layers a texel filled),
 ///   texelsInVolume (texels whose ray crosses the volume's box).
 class DeepShadowMapper : public Processor {
@@ -49,6 +54,7 @@ public:
     IntProperty layers;
     FloatProperty errorBound;
     FloatProperty samplingRate;
+    OptionProperty filter;
 
     /// For tests and diagnostics, not a property (neither saved nor shown): while set, each
     /// run also reads back the sampled transmittance it compressed, per texel (index
@@ -60,6 +66,9 @@ public:
 
 private:
     std::unique_ptr<Buffer> counters_;
+    std::shared_ptr<const DeepShadowMap> computed_;  // the last map, for filter-only changes
+    std::string computedFor_;
+    std::map<std::string, double> computedStats_;
 };
 
 }  // namespace lucent

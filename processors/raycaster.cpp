@@ -213,6 +213,7 @@ void Raycaster::process(ProcessContext& ctx) {
         if (dsm) {
             setLightFrameUniforms(*program, dsm->frame);
             program->setUniform("deepShadowLayers", dsm->layers);
+            program->setUniform("deepShadowBilinear", dsm->bilinear ? 1 : 0);
         }
     }
 

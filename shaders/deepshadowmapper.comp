@@ -11,7 +11,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 0) uniform sampler3D volume;
 layout(binding = 1) uniform sampler1D transferFunction;
-layout(binding = 0, rg32f) uniform writeonly image3D points;  // texel (x, y, k) = point k
+layout(binding = 0, rg32f) uniform writeonly image3D points;  // texel (k, x, y) = point k of (x, y)
 layout(std430, binding = 0) buffer Counters {
     uint overflowTexels;  // texels whose points did not fit the layers
     uint maxPointsUsed;   // the most layers a texel filled
@@ -47,14 +47,14 @@ bool overflowed = false;  // a point found no layer
 void storePoint(vec2 p, bool last) {
     if (last && stored > 0 && p.y == lastT) return;
     if (stored == 1 && lastT == 1.0 && p.y == 1.0) {
-        imageStore(points, ivec3(texel, 0), vec4(p, 0.0, 0.0));
+        imageStore(points, ivec3(0, texel), vec4(p, 0.0, 0.0));
         return;
     }
     if (stored == layers) {
         overflowed = true;
         return;
     }
-    imageStore(points, ivec3(texel, stored), vec4(p, 0.0, 0.0));
+    imageStore(points, ivec3(stored, texel), vec4(p, 0.0, 0.0));
     ++stored;
     lastT = p.y;
 }
@@ -140,14 +140,14 @@ void main() {
             // The layers ran out: the last one takes the ray's final sample, so the function
             // ends right; the segment before it may miss the bound.
             s.y = clamp(s.y, 0.0, 1.0);
-            imageStore(points, ivec3(texel, layers - 1), vec4(s, 0.0, 0.0));
+            imageStore(points, ivec3(layers - 1, texel), vec4(s, 0.0, 0.0));
             stored = layers;
             lastT = s.y;
             atomicAdd(overflowTexels, 1u);
         }
     }
     for (int k = stored; k < layers; ++k)
-        imageStore(points, ivec3(texel, k), vec4(UNUSED, lastT, 0.0, 0.0));
+        imageStore(points, ivec3(k, texel), vec4(UNUSED, lastT, 0.0, 0.0));
     atomicMax(maxPointsUsed, uint(stored));
 #if DSM_CAPTURE
     capturedCounts[texel.y * mapSize.x + texel.x] = captured | (overflowed ? 0x80000000u : 0u);

@@ -48,29 +48,43 @@ float shadowMapVisibility(vec3 start) {
 #endif
 
 #if SHADOW_MODE == SHADOW_DEEP_MAP
-layout(binding = 5) uniform sampler3D deepShadowPoints;  // RG32F: (depth, T) per layer
+layout(binding = 5) uniform sampler3D deepShadowPoints;  // RG32F (depth, T) at (layer, x, y)
 uniform int deepShadowLayers;
+uniform int deepShadowBilinear;  // 0: the nearest texel only
 
-// The piecewise-linear transmittance of texel `t` at depth d.
+// The piecewise-linear transmittance of texel `t` at depth d: 1 before the first point, the
+// last point's value after the last, linear between the two points around d. Depths do not
+// decrease along the layers (unused layers hold DeepShadowMap::kUnused), so a binary search
+// finds the first point at or beyond d: 1 + log2(layers) fetches.
 float deepShadowTexel(ivec2 t, float d) {
-    vec2 prev = vec2(-1e30, 1.0);
-    for (int k = 0; k < deepShadowLayers; ++k) {
-        vec2 cp = texelFetch(deepShadowPoints, ivec3(t, k), 0).rg;
+    vec2 a = texelFetch(deepShadowPoints, ivec3(0, t), 0).rg;
+    if (a.x >= d) return 1.0;  // before the first point, or a ray that missed the volume
+    int lo = 0, hi = deepShadowLayers;  // depth[lo] < d <= depth[hi] (hi = layers: none)
+    vec2 b = a;
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        vec2 cp = texelFetch(deepShadowPoints, ivec3(mid, t), 0).rg;
         if (cp.x >= d) {
-            float span = cp.x - prev.x;
-            if (k == 0 || !(span > 0.0)) return k == 0 ? 1.0 : cp.y;
-            return mix(prev.y, cp.y, clamp((d - prev.x) / span, 0.0, 1.0));
+            hi = mid;
+            b = cp;
+        } else {
+            lo = mid;
+            a = cp;
         }
-        prev = cp;
     }
-    return prev.y;
+    if (hi == deepShadowLayers) return a.y;
+    float span = b.x - a.x;
+    return span > 0.0 ? mix(a.y, b.y, clamp((d - a.x) / span, 0.0, 1.0)) : b.y;
 }
 
-// Bilinear between the four texels around the sample (each evaluated at the sample's depth).
+// Bilinear between the four texels around the sample (each evaluated at the sample's depth),
+// or the nearest texel.
 float deepShadowVisibility(vec3 start) {
     vec3 uvd;
     if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
-    ivec2 size = textureSize(deepShadowPoints, 0).xy;
+    ivec2 size = textureSize(deepShadowPoints, 0).yz;
+    if (deepShadowBilinear == 0)
+        return deepShadowTexel(clamp(ivec2(uvd.xy * vec2(size)), ivec2(0), size - 1), uvd.z);
     vec2 f = uvd.xy * vec2(size) - 0.5;
     ivec2 i0 = ivec2(floor(f));
     vec2 w = f - vec2(i0);

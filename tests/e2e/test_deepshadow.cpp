@@ -85,7 +85,7 @@ struct MapperRig {
         std::vector<Points> out(texels);
         for (int k = 0; k < m.layers; ++k)
             for (std::size_t t = 0; t < texels; ++t) {
-                const float* p = &raw[(std::size_t(k) * texels + t) * 2];
+                const float* p = &raw[(t * std::size_t(m.layers) + std::size_t(k)) * 2];
                 out[t].push_back({double(p[0]), double(p[1])});
             }
         return out;

@@ -126,3 +126,35 @@ TEST(NetworksTest, EveryShippedNetworkValidates) {
         EXPECT_EQ(r.exitCode, 0) << e.path() << "\n" << r.out;
     }
 }
+
+// Every shadow network renders at a small size, finite, and its shadows change the image
+// (compared with the same network at shadows = none).
+TEST(NetworksTest, ShadowNetworksRenderWithVisibleShadows) {
+    struct Net {
+        const char* file;
+        const char* image;
+        const char* sets;
+    };
+    for (const Net& n : {Net{"shadows-alpharays.xml", "shadows-alpharays.png", ""},
+                         Net{"shadows-opaquerays.xml", "shadows-opaquerays.png", ""},
+                         Net{"shadows-shadowmap.xml", "shadows-shadowmap.png",
+                             "--set shadowmapper.resolution=256"},
+                         Net{"shadows-deepshadowmap.xml", "shadows-deepshadowmap.png",
+                             "--set deepshadowmapper.resolution=128"},
+                         Net{"shadows-volume.xml", "shadows-volume.png",
+                             "--set shadowvolume.resolution=64"},
+                         Net{"cornell-shadows.xml", "cornell-shadows.png", ""}}) {
+        std::string extra = std::string("--size 64x64 ") + n.sets;
+        Image shadowed = render(n.file, n.image, extra);
+        Image plain = render(n.file, n.image, extra + " --set raycaster.shadows=none");
+        ASSERT_EQ(shadowed.width, 64) << n.file;
+        EXPECT_FALSE(hasNonFinite(shadowed)) << n.file;
+        EXPECT_GT(spread(shadowed), 0.2f) << n.file;
+        double sq = 0.0;
+        for (std::size_t i = 0; i < plain.pixels.size(); ++i)
+            sq += std::pow(double(plain.pixels[i]) - double(shadowed.pixels[i]), 2.0);
+        double rmse = std::sqrt(sq / double(plain.pixels.size()));
+        std::printf("  %s: shadows change the image by rmse %.4f\n", n.file, rmse);
+        EXPECT_GT(rmse, 0.01) << n.file;
+    }
+}

@@ -9,6 +9,7 @@
 #include "core/io/volumeio.h"
 #include "tests/common/referencecacheenv.h"
 #include "tests/e2e/testscene.h"
+#include "processors/deepshadowmapper.h"
 #include "processors/shadowmapper.h"
 #include "processors/shadowvolume.h"
 
@@ -215,4 +216,42 @@ TEST(ShadowMapTest, AMapForAnotherLightIsRefused) {
         << rep.errors.front();
     mapper.light.setFrom(s.rc->light);
     EXPECT_TRUE(s.ev->evaluate().ok());
+}
+
+// Alpha shadow rays converge as their step shrinks. Measured RMSE 0.033, 0.0067, 0.0025 at
+// 0.25, 1 and 4 samples per voxel.
+TEST(ShadowRaysTest, AlphaRaysConvergeWithTheirStep) {
+    ShadowScene s;
+    double previous = 1.0;
+    for (const char* rate : {"0.25", "1", "4"}) {
+        s.rc->property("shadowSamplingRate")->fromString(rate);
+        s.setShadows("alphaRays");
+        ImageMetrics m = s.difference((std::string("alpha rays at ") + rate).c_str());
+        EXPECT_LT(m.rmse, previous) << rate;
+        previous = m.rmse;
+    }
+}
+
+// The deep shadow map's lookup filter: nearest is close to bilinear against the reference
+// (measured RMSE 0.0077 and 0.0080 at 128^2, bound 0.01), and switching it re-uses the
+// computed map.
+TEST(DeepShadowLookupTest, NearestAndBilinearBothMatchAndSwitchingReusesTheMap) {
+    ShadowScene s;
+    auto& dsm = s.addShadowProcessor<DeepShadowMapper>("dsm", "deepShadowMap");
+    dsm.resolution.set(128);
+    dsm.samplingRate.set(4.0f);
+    s.setShadows("deepShadowMap");
+    ImageMetrics bilinear = s.difference("deep shadow map, bilinear");
+    dsm.filter.set("nearest");
+    auto rep = s.ev->evaluate();
+    ASSERT_TRUE(rep.ok());
+    EXPECT_EQ(rep.find("dsm")->stats.at("computed"), 0.0);
+    ImageMetrics nearest = compareImages(s.gpu->image, s.cpu->image);
+    std::printf("  nearest: rmse %.3g\n", nearest.rmse);
+    EXPECT_LT(bilinear.rmse, 0.015);
+    EXPECT_LT(nearest.rmse, 0.015);
+    dsm.errorBound.set(0.001f);
+    rep = s.ev->evaluate();
+    ASSERT_TRUE(rep.ok());
+    EXPECT_EQ(rep.find("dsm")->stats.at("computed"), 1.0);
 }
