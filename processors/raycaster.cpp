@@ -1,5 +1,7 @@
 #include "processors/raycaster.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
@@ -214,6 +216,14 @@ void Raycaster::process(ProcessContext& ctx) {
             setLightFrameUniforms(*program, dsm->frame);
             program->setUniform("deepShadowLayers", dsm->layers);
             program->setUniform("deepShadowBilinear", dsm->bilinear ? 1 : 0);
+        }
+        if (svol) {
+            // Trilinear lookups blend the cells within one cell of the point: where a cell is
+            // longer than the bias, that reaches into the material the sample sits on, which
+            // then shadows its own surface. The lookup moves on until it is a cell away.
+            glm::vec3 cell = glm::vec3(vol->dims()) / glm::vec3(svol->dims);
+            float cellVoxels = std::max({cell.x, cell.y, cell.z});
+            program->setUniform("shadowVolumeOffset", std::max(0.0f, cellVoxels - shadowBias.get()));
         }
     }
 

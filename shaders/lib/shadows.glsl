@@ -97,6 +97,9 @@ float deepShadowVisibility(vec3 start) {
 
 #if SHADOW_MODE == SHADOW_VOLUME
 layout(binding = 5) uniform sampler3D shadowVolumeTransmittance;
+// Voxel lengths the lookup moves on towards the light beyond the bias: max(0, cell - bias),
+// cell the grid's largest cell extent in voxels (set by the Raycaster; docs/shadows.md).
+uniform float shadowVolumeOffset;
 #endif
 
 float lightVisibility(vec3 p) {
@@ -115,7 +118,10 @@ float lightVisibility(vec3 p) {
 #elif SHADOW_MODE == SHADOW_DEEP_MAP
     return deepShadowVisibility(start);
 #else
-    return clamp(texture(shadowVolumeTransmittance, start).r, 0.0, 1.0);
+    // Trilinear interpolation reaches one cell around the lookup: moved on by shadowVolumeOffset,
+    // it does not blend the transmittance inside the surface's own material into it.
+    vec3 q = start + u * min(shadowVolumeOffset, len);
+    return clamp(texture(shadowVolumeTransmittance, q).r, 0.0, 1.0);
 #endif
 #endif
 }

@@ -103,7 +103,7 @@ TEST(ShadowRaysTest, AlphaRaysMatchTheExactReference) {
 }
 
 // A directional light from above: the ceiling shadows the box, light falls in through its
-// open front (orthographic frames for the maps). Measured RMSE 8e-4 (rays) and 2.6e-3 (shadow
+// open front (orthographic frames for the maps). Measured RMSE 8e-4 (rays) and 1.2e-3 (shadow
 // volume, 64 cells) against effects of 0.16 and 0.18.
 TEST(ShadowRaysTest, DirectionalLightMatchesTheExactReference) {
     ShadowScene s;
@@ -162,7 +162,7 @@ TEST(ShadowMapTest, FilterChangesReuseTheMapAndCameraMovesDoNotRerunIt) {
     EXPECT_TRUE(rep.find("raycaster") && rep.find("raycaster")->ran);
 }
 
-// The shadow volume approximates the alpha model. Measured RMSE 0.059, 0.013, 0.0057 at 8, 32
+// The shadow volume approximates the alpha model. Measured RMSE 0.051, 0.013, 0.0057 at 8, 32
 // and 64 cells.
 TEST(ShadowVolumeTest, ConvergesToTheAlphaReference) {
     ShadowScene s;
