@@ -50,6 +50,16 @@ bool isFile(const fs::path& p) {
     return fs::is_regular_file(p, ec);
 }
 
+// "#line L N" for line `line` of source string `number`. The line carries the string too,
+// as number * kLineStride + line: Mesa reports syntax errors with the string number of
+// #line, but semantic ones (an undeclared name) with string 0, so mapLog decodes the file
+// from the line when the string says 0.
+constexpr long kLineStride = 100000;
+std::string lineDirective(int number, int line) {
+    return "#line " + std::to_string(long(number) * kLineStride + line) + " " +
+           std::to_string(number) + "\n";
+}
+
 // A preprocessor directive: "#" [spaces] word [spaces] rest. Returns false for other lines.
 bool directive(const std::string& line, std::string& word, std::string& rest) {
     std::size_t i = line.find_first_not_of(" \t");
@@ -135,9 +145,9 @@ struct Preprocessor {
         }
         const int number = static_cast<int>(files.size());
         files.push_back(found);
-        out += "#line 1 " + std::to_string(number) + "\n";
+        out += lineDirective(number, 1);
         expand(found, number);
-        out += "#line " + std::to_string(lineNo + 1) + " " + std::to_string(fromNumber) + "\n";
+        out += lineDirective(fromNumber, lineNo + 1);
     }
 };
 
@@ -233,9 +243,14 @@ std::string ShaderManager::mapLog(const std::string& log, const std::vector<fs::
     std::smatch m;
     while (std::getline(in, line)) {
         if (std::regex_match(line, m, mesa)) {
-            const std::size_t s = std::stoul(m[1].str());
-            const std::string file = s < files.size() ? files[s].string() : "source " + m[1].str();
-            line = file + ":" + m[2].str() + ": " + m[4].str();
+            std::size_t s = std::stoul(m[1].str());
+            unsigned long n = std::stoul(m[2].str());
+            if (n >= static_cast<unsigned long>(kLineStride)) {  // see lineDirective
+                s = n / kLineStride;
+                n %= kLineStride;
+            }
+            const std::string file = s < files.size() ? files[s].string() : "source " + std::to_string(s);
+            line = file + ":" + std::to_string(n) + ": " + m[4].str();
         }
         if (!out.empty()) out += '\n';
         out += line;

@@ -98,9 +98,10 @@ TEST_F(ShaderManagerTest, IncludeOnceAndSourceStringNumbers) {
     const std::size_t first = src.find(def);
     ASSERT_NE(first, std::string::npos);
     EXPECT_EQ(src.find(def, first + 1), std::string::npos) << src;
-    // a.glsl is string 1, sub/b.glsl 2, common.glsl 3; each return restores the parent.
-    EXPECT_TRUE(contains(src, "#line 1 1\n#line 1 2\n#line 1 3\n")) << src;
-    EXPECT_TRUE(contains(src, "#line 2 2\nfloat fromB()")) << src;
+    // a.glsl is string 1, sub/b.glsl 2, common.glsl 3; each return restores the parent. Lines
+    // carry the string as number * 100000 + line (Mesa drops the string of semantic errors).
+    EXPECT_TRUE(contains(src, "#line 100001 1\n#line 200001 2\n#line 300001 3\n")) << src;
+    EXPECT_TRUE(contains(src, "#line 200002 2\nfloat fromB()")) << src;
     // The second include of common.glsl leaves only a blank line.
     EXPECT_TRUE(contains(src, "#line 5 0\n\nlayout(location = 0)")) << src;
 }
@@ -172,6 +173,16 @@ TEST_F(ShaderManagerTest, SyntaxErrorInIncludeMapsToThatFile) {
     EXPECT_TRUE(contains(e, "vertex 'fullscreen.vert', fragment 'syntax.frag', defines {VALUE=1.0}"))
         << e;
     EXPECT_FALSE(contains(e, "0:4(")) << e;
+}
+
+// Semantic errors (an undeclared name) in an include inside #ifdef: Mesa reports them with
+// source string 0, the line still names the file.
+TEST_F(ShaderManagerTest, SemanticErrorInIncludeMapsToThatFile) {
+    const std::string e = errorOf(sm_, frag("semantic.frag", {{"WRAPPED", "1"}}));
+    const std::string where = (kShaders / "lib/undeclared.glsl").string() + ":4: error: ";
+    EXPECT_TRUE(contains(e, where)) << e;
+    EXPECT_TRUE(contains(e, "notDeclaredAnywhere")) << e;
+    EXPECT_FALSE(contains(e, "semantic.frag:4:")) << e;
 }
 
 TEST_F(ShaderManagerTest, ErrorInMainFileAfterIncludeHasItsLine) {
