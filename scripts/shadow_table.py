@@ -60,6 +60,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "shadows-performance.md"))
     a = ap.parse_args()
 
+    load = os.getloadavg()[0]
     rows, renderer = [], ""
     for label, network, sets in TECHNIQUES:
         fixed = bench(a.lucent, network, sets, a.size, a.frames, 10, 0)
@@ -84,7 +85,8 @@ def main():
         "rebuilt each frame. Ratios are to the unshadowed frame with the light fixed.",
         "",
         f"Machine: {cpu_model()}, {os.cpu_count()} cores, {renderer}; "
-        f"{datetime.date.today().isoformat()}.",
+        f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started "
+        "(other work on the machine slows every row alike, so compare the ratios).",
         "",
         "| technique | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MB |",
         "|---|---|---|---|---|---|",

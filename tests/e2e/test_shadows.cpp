@@ -255,3 +255,30 @@ TEST(DeepShadowLookupTest, NearestAndBilinearBothMatchAndSwitchingReusesTheMap) 
     ASSERT_TRUE(rep.ok());
     EXPECT_EQ(rep.find("dsm")->stats.at("computed"), 1.0);
 }
+
+// A network without shadows compiles no shadow code: the linker keeps only the uniforms the
+// code uses, and each technique's own uniforms exist exactly when it is chosen.
+TEST(ShadowRaysTest, ShadowsOffCompileNoShadowCode) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders;
+    Raycaster rc;
+    rc.shading.set("phong");
+    auto program = [&] { return shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()}); };
+    EXPECT_EQ(rc.shaderDefines().count("SHADOW_MODE"), 0u);
+    auto off = program();
+    for (const char* u : {"shadowLight", "shadowRate", "shadowBias", "lightProjection",
+                          "shadowFilterRadius", "deepShadowLayers", "shadowVolumeOffset"})
+        EXPECT_EQ(off->uniformLocation(u), -1) << u;
+    struct Mode {
+        const char* name;
+        const char* own;
+    };
+    for (const Mode& m : {Mode{"opaqueRays", "shadowThreshold"}, Mode{"alphaRays", "shadowRate"},
+                          Mode{"shadowMap", "shadowFilterRadius"},
+                          Mode{"deepShadowMap", "deepShadowLayers"},
+                          Mode{"shadowVolume", "shadowVolumeOffset"}}) {
+        rc.shadows.set(m.name);
+        EXPECT_NE(program()->uniformLocation(m.own), -1) << m.name;
+    }
+    shaders.clear();
+}
