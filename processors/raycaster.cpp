@@ -191,7 +191,10 @@ void Raycaster::process(ProcessContext& ctx) {
     if (!target_) target_ = std::make_shared<RenderTarget>(size);
     else target_->resize(size);
 
-    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", shaderDefines()});
+    auto defines = shaderDefines();
+    // The deep shadow map's lookup filter comes with its data, not with a property of ours.
+    if (dsm) defines["DEEP_SHADOW_BILINEAR"] = dsm->bilinear ? "1" : "0";
+    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", defines});
     ViewFrame frame = viewFrame(camera.get(), *vol, size);
     glm::vec3 dims(vol->dims());
     program->setUniform("volumeDims", dims);
@@ -215,7 +218,6 @@ void Raycaster::process(ProcessContext& ctx) {
         if (dsm) {
             setLightFrameUniforms(*program, dsm->frame);
             program->setUniform("deepShadowLayers", dsm->layers);
-            program->setUniform("deepShadowBilinear", dsm->bilinear ? 1 : 0);
         }
         if (svol) {
             // Trilinear lookups blend the cells within one cell of the point: where a cell is

@@ -17,28 +17,27 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# (label, network, extra --set options)
+# (label, network, the technique's `shadows` value)
 TECHNIQUES = [
-    ("none (unshadowed)", "shadows-volume.xml", ["raycaster.shadows=none"]),
-    ("opaque shadow rays", "shadows-opaquerays.xml", []),
-    ("alpha shadow rays", "shadows-alpharays.xml", []),
-    ("shadow map (1024², 3×3 PCF)", "shadows-shadowmap.xml", []),
-    ("deep shadow map (512², 16 layers, ε 0.01)", "shadows-deepshadowmap.xml", []),
-    ("shadow volume (128 cells)", "shadows-volume.xml", []),
+    ("opaque shadow rays", "shadows-opaquerays.xml", "opaqueRays"),
+    ("alpha shadow rays", "shadows-alpharays.xml", "alphaRays"),
+    ("shadow map (1024², 3×3 PCF)", "shadows-shadowmap.xml", "shadowMap"),
+    ("deep shadow map (512², 16 layers, ε 0.01, nearest)", "shadows-deepshadowmap.xml", "deepShadowMap"),
+    ("shadow volume (128 cells)", "shadows-volume.xml", "shadowVolume"),
 ]
 
 
-def bench(lucent, network, sets, size, frames, orbit, light_orbit):
+def bench(lucent, network, technique, size, frames, orbit, light_orbit):
+    """One interleaved run of the network without shadows and with `technique`."""
     cmd = [lucent, "bench", os.path.join(ROOT, "networks", network), "--json", "--size", size,
-           "--frames", str(frames), "--warmup", "1"]
+           "--frames", str(frames), "--warmup", "1", "--vary", f"raycaster.shadows=none,{technique}"]
     if orbit:
         cmd += ["--orbit", str(orbit)]
     if light_orbit:
         cmd += ["--light-orbit", str(light_orbit)]
-    for s in sets:
-        cmd += ["--set", s]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+    configs = json.loads(out)["configs"], json.loads(out)["renderer"]
+    return configs
 
 
 def cpu_model():
@@ -62,38 +61,42 @@ def main():
 
     load = os.getloadavg()[0]
     rows, renderer = [], ""
-    for label, network, sets in TECHNIQUES:
-        fixed = bench(a.lucent, network, sets, a.size, a.frames, 10, 0)
-        moving = bench(a.lucent, network, sets, a.size, a.frames, 0, 10)
-        renderer = fixed["renderer"]
-        f, m = fixed["configs"][0], moving["configs"][0]
-        if "error" in f or "error" in m:
-            sys.exit(f"{network}: {f.get('error') or m.get('error')}")
-        rows.append((label, f["frame_ms_median"], f["frame_ms_p10"], f["frame_ms_p90"],
-                     m["frame_ms_median"], f["gpu_bytes"]))
-        print(f"{label}: fixed {f['frame_ms_median']:.0f} ms, moving {m['frame_ms_median']:.0f} ms",
+    for label, network, technique in TECHNIQUES:
+        (fixed, renderer) = bench(a.lucent, network, technique, a.size, a.frames, 10, 0)
+        (moving, _) = bench(a.lucent, network, technique, a.size, a.frames, 0, 10)
+        for c in fixed + moving:
+            if "error" in c:
+                sys.exit(f"{network}: {c['error']}")
+        none_f, tech_f = fixed
+        none_m, tech_m = moving
+        rows.append((label, none_f["frame_ms_median"], tech_f["frame_ms_median"],
+                     tech_f["frame_ms_p10"], tech_f["frame_ms_p90"], none_m["frame_ms_median"],
+                     tech_m["frame_ms_median"], tech_f["gpu_bytes"]))
+        print(f"{label}: unshadowed {none_f['frame_ms_median']:.0f} ms, fixed "
+              f"{tech_f['frame_ms_median']:.0f} ms, moving {tech_m['frame_ms_median']:.0f} ms",
               file=sys.stderr)
 
-    base = rows[0][1]
     lines = [
         "# Shadows: frame times",
         "",
         "Made by `python3 scripts/shadow_table.py` (do not edit by hand): `lucent bench` on the",
         f"`networks/shadows-*.xml` MRI networks at {a.size}, median of {a.frames} frames after one",
-        "warm-up frame. *Light fixed*: the camera orbits 10° per frame and the shadow caches are",
-        "reused. *Light moving*: the light orbits 10° per frame, so every light-dependent cache is",
-        "rebuilt each frame. Ratios are to the unshadowed frame with the light fixed.",
+        "warm-up frame. Each row is two runs of `lucent bench --vary raycaster.shadows=none,<technique>`,",
+        "whose frames alternate between the unshadowed network and the shadowed one, so the",
+        "ratio holds even on a busy machine. *Light fixed*: the camera orbits 10° per frame and",
+        "the shadow caches are reused. *Light moving*: the light orbits 10° per frame, so every",
+        "light-dependent cache is rebuilt each frame. Ratios are to the unshadowed frames of the",
+        "same run.",
         "",
         f"Machine: {cpu_model()}, {os.cpu_count()} cores, {renderer}; "
-        f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started "
-        "(other work on the machine slows every row alike, so compare the ratios).",
+        f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started.",
         "",
-        "| technique | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MB |",
-        "|---|---|---|---|---|---|",
+        "| technique | unshadowed, ms | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MB |",
+        "|---|---|---|---|---|---|---|",
     ]
-    for label, fm, p10, p90, mm, gb in rows:
-        lines.append(f"| {label} | {fm:.0f} ({p10:.0f}-{p90:.0f}) | {fm / base:.2f}× | {mm:.0f} | "
-                     f"{mm / base:.2f}× | {gb / 1048576:.1f} |")
+    for label, nf, tf, p10, p90, nm, tm, gb in rows:
+        lines.append(f"| {label} | {nf:.0f} | {tf:.0f} ({p10:.0f}-{p90:.0f}) | {tf / nf:.2f}× | "
+                     f"{tm:.0f} | {tm / nm:.2f}× | {gb / 1048576:.1f} |")
     lines.append("")
     with open(a.out, "w") as f:
         f.write("\n".join(lines))

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "apps/lucent/cli.h"
@@ -30,7 +31,9 @@ const char* kBenchHelp =
     "Times NETWORK's frames: each frame re-runs what a camera move re-runs (or what --orbit\n"
     "and --light-orbit change) up to the sinks' inputs, so files are not written. Warm-up\n"
     "frames are left out; medians and the 10%-90% spread are reported per configuration and\n"
-    "per processor, with the GPU memory the processors hold.\n"
+    "per processor, with the GPU memory the processors hold. The --vary configurations are\n"
+    "all set up first and their timed frames interleaved, so their ratios hold on a busy\n"
+    "machine.\n"
     "\n"
     "options:\n"
     "  --size WxH                image size (default: the network's)\n"
@@ -160,55 +163,76 @@ int benchCommand(Args& args) {
     base.reset();
 
     rt.startGL(backend);
-    std::vector<ConfigResult> results;
+    // Every configuration is set up and warmed up first; then the timed frames go round the
+    // configurations in turn, so that load from elsewhere on the machine falls on all of
+    // them alike and their ratios hold.
+    struct Live {
+        std::unique_ptr<Network> net;
+        std::unique_ptr<Evaluator> ev;
+        FramePlan plan;
+        glm::vec3 lightAxis{0.0f, 0.0f, 1.0f};
+    };
+    std::vector<ConfigResult> results(static_cast<std::size_t>(combos));
+    std::vector<Live> live(static_cast<std::size_t>(combos));
     std::vector<std::size_t> idx(varies.size(), 0);
-    for (long long n = 0; n < combos; ++n) {
-        ConfigResult r;
+    auto step = [&](std::size_t c, bool timed) {
+        ConfigResult& r = results[c];
+        Live& l = live[c];
+        if (!r.error.empty()) return;
+        if (orbit != 0.0) orbitCameras(*l.net, float(orbit));
+        else for (auto* p : l.plan.moving) p->invalidate(InvalidationLevel::InvalidResult);
+        if (lightOrbit != 0.0) orbitLights(*l.net, float(lightOrbit), l.lightAxis);
+        EvaluationReport rep = l.ev->evaluate(l.plan.targets);
+        if (!rep.ok()) {
+            r.error = rep.errors.front();
+            return;
+        }
+        if (!timed) return;
+        r.frameMs.push_back(rep.wallMs);
+        double gpuSum = 0.0;
+        bool anyGpu = false;
+        for (auto& run : rep.runs) {
+            ProcessorTimes& t = r.perProcessor[run.processor];
+            t.gpuBytes = run.gpuBytes;
+            if (!run.ran) continue;
+            ++t.runs;
+            t.cpu.push_back(run.cpuMs);
+            if (std::isfinite(run.gpuMs)) {
+                t.gpu.push_back(run.gpuMs);
+                gpuSum += run.gpuMs;
+                anyGpu = true;
+            }
+            for (auto& [k, v] : run.stats) t.stats[k].push_back(v);
+        }
+        if (anyGpu) r.gpuMs.push_back(gpuSum);
+    };
+    for (std::size_t c = 0; c < results.size(); ++c) {
+        ConfigResult& r = results[c];
+        Live& l = live[c];
         for (std::size_t k = 0; k < varies.size(); ++k) r.values.push_back(varies[k].values[idx[k]]);
         for (std::size_t k = varies.size(); k-- > 0;) {
             if (++idx[k] < varies[k].values.size()) break;
             idx[k] = 0;
         }
-        auto net = prepare();
-        for (std::size_t k = 0; k < varies.size(); ++k) net->findProperty(varies[k].path).fromString(r.values[k]);
-        for (auto& p : net->processors()) {
+        l.net = prepare();
+        for (std::size_t k = 0; k < varies.size(); ++k) l.net->findProperty(varies[k].path).fromString(r.values[k]);
+        for (auto& p : l.net->processors()) {
             r.processors.emplace_back(p->name(), p->info().type);
             r.order.push_back(p.get());
         }
-        Evaluator ev(*net, rt.gl.get(), rt.shaders.get());
-        FramePlan plan = planFrames(*net, ev);
-        const glm::vec3 lightAxis = firstCameraUp(*net);
+        l.ev = std::make_unique<Evaluator>(*l.net, rt.gl.get(), rt.shaders.get());
+        l.plan = planFrames(*l.net, *l.ev);
+        l.lightAxis = firstCameraUp(*l.net);
         // The first evaluation runs everything the frames need (sources, caches).
-        EvaluationReport first = ev.evaluate(plan.targets);
+        EvaluationReport first = l.ev->evaluate(l.plan.targets);
         if (!first.ok()) r.error = first.errors.front();
-        for (int f = 0; f < warmup + frames && r.error.empty(); ++f) {
-            if (orbit != 0.0) orbitCameras(*net, float(orbit));
-            else for (auto* p : plan.moving) p->invalidate(InvalidationLevel::InvalidResult);
-            if (lightOrbit != 0.0) orbitLights(*net, float(lightOrbit), lightAxis);
-            EvaluationReport rep = ev.evaluate(plan.targets);
-            if (!rep.ok()) {
-                r.error = rep.errors.front();
-                break;
-            }
-            if (f < warmup) continue;
-            r.frameMs.push_back(rep.wallMs);
-            double gpuSum = 0.0;
-            bool anyGpu = false;
-            for (auto& run : rep.runs) {
-                ProcessorTimes& t = r.perProcessor[run.processor];
-                t.gpuBytes = run.gpuBytes;
-                if (!run.ran) continue;
-                ++t.runs;
-                t.cpu.push_back(run.cpuMs);
-                if (std::isfinite(run.gpuMs)) {
-                    t.gpu.push_back(run.gpuMs);
-                    gpuSum += run.gpuMs;
-                    anyGpu = true;
-                }
-                for (auto& [k, v] : run.stats) t.stats[k].push_back(v);
-            }
-            if (anyGpu) r.gpuMs.push_back(gpuSum);
-        }
+        for (int f = 0; f < warmup; ++f) step(c, false);
+    }
+    for (int f = 0; f < frames; ++f) {
+        for (std::size_t c = 0; c < results.size(); ++c) step(c, true);
+        if (!json) std::fprintf(stderr, "bench: frame %d/%d\n", f + 1, frames);
+    }
+    for (auto& r : results) {
         // Samples per second of the GPU time of the processors that count them.
         double samples = 0.0, samplesMs = 0.0;
         bool counted = false;
@@ -225,8 +249,6 @@ int benchCommand(Args& args) {
             r.samples = samples;
             if (samplesMs > 0.0) r.samplesPerSecond = samples / (samplesMs * 1e-3);
         }
-        if (!json) std::fprintf(stderr, "bench: %lld/%lld done\n", n + 1, combos);
-        results.push_back(std::move(r));
     }
 
     JsonWriter w;

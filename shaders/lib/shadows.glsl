@@ -50,7 +50,11 @@ float shadowMapVisibility(vec3 start) {
 #if SHADOW_MODE == SHADOW_DEEP_MAP
 layout(binding = 5) uniform sampler3D deepShadowPoints;  // RG32F (depth, T) at (layer, x, y)
 uniform int deepShadowLayers;
-uniform int deepShadowBilinear;  // 0: the nearest texel only
+// 1: bilinear between four texels, 0: the nearest texel. A compile-time switch: llvmpipe paid
+// about 30% of the frame for the unused bilinear code behind a uniform branch (notes.md).
+#ifndef DEEP_SHADOW_BILINEAR
+#define DEEP_SHADOW_BILINEAR 1
+#endif
 
 // The piecewise-linear transmittance of texel `t` at depth d: 1 before the first point, the
 // last point's value after the last, linear between the two points around d. Depths do not
@@ -83,8 +87,9 @@ float deepShadowVisibility(vec3 start) {
     vec3 uvd;
     if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
     ivec2 size = textureSize(deepShadowPoints, 0).yz;
-    if (deepShadowBilinear == 0)
-        return deepShadowTexel(clamp(ivec2(uvd.xy * vec2(size)), ivec2(0), size - 1), uvd.z);
+#if !DEEP_SHADOW_BILINEAR
+    return deepShadowTexel(clamp(ivec2(uvd.xy * vec2(size)), ivec2(0), size - 1), uvd.z);
+#else
     vec2 f = uvd.xy * vec2(size) - 0.5;
     ivec2 i0 = ivec2(floor(f));
     vec2 w = f - vec2(i0);
@@ -92,6 +97,7 @@ float deepShadowVisibility(vec3 start) {
     float t00 = deepShadowTexel(a, uvd.z), t10 = deepShadowTexel(ivec2(b.x, a.y), uvd.z);
     float t01 = deepShadowTexel(ivec2(a.x, b.y), uvd.z), t11 = deepShadowTexel(b, uvd.z);
     return mix(mix(t00, t10, w.x), mix(t01, t11, w.x), w.y);
+#endif
 }
 #endif
 
