@@ -14,6 +14,29 @@ endif()
 option(LUCENT_ASSERTIONS "Keep assert() active in optimized builds" ON)
 option(LUCENT_BUILD_TESTS "Build the test suite" ON)
 option(LUCENT_BUILD_EDITOR "Build the Qt editor" ON)
+# Hostile-input builds (docs/testing.md): LUCENT_FUZZ builds only the libraries and the
+# libFuzzer targets of tests/fuzz (clang); LUCENT_SANITIZE builds everything with ASan + UBSan.
+option(LUCENT_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+option(LUCENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LUCENT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LUCENT_FUZZ=ON needs clang: configure with "
+      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
+  endif()
+  # The libraries get coverage instrumentation without libFuzzer's main; the targets link it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(LUCENT_BUILD_TESTS OFF)
+  set(LUCENT_BUILD_EDITOR OFF)
+endif()
+if(LUCENT_SANITIZE)
+  # Any report aborts (halt_on_error, -fno-sanitize-recover), so ctest sees a failure.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(LUCENT_ASSERTIONS)
   # Release with assertions: drop NDEBUG from the optimized flags.
@@ -37,6 +60,10 @@ include(cmake/LucentPlugin.cmake)
 
 add_subdirectory(core)
 add_subdirectory(processors)
+if(LUCENT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(modules)
 add_subdirectory(apps)
 

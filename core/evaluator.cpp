@@ -84,6 +84,16 @@ std::vector<Processor*> Evaluator::schedule(const std::vector<Processor*>& targe
     return order;
 }
 
+std::string Evaluator::activity() const {
+    std::lock_guard<std::mutex> lock(activityMutex_);
+    return activity_;
+}
+
+void Evaluator::setActivity(std::string a) {
+    std::lock_guard<std::mutex> lock(activityMutex_);
+    activity_ = std::move(a);
+}
+
 EvaluationReport Evaluator::evaluate() { return evaluate(sinks()); }
 
 EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
@@ -164,10 +174,12 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
         std::int64_t bytesBefore = gpuBytesAllocated();
         try {
             if (!p->isInitialized()) {
+                setActivity(p->label() + " was in initialize");
                 p->initialize(ctx);
                 p->setInitialized(true);
             }
             phase = "process";
+            setActivity(p->label() + " was in process");
             auto start = clock::now();
             if (query_) glBeginQuery(GL_TIME_ELAPSED, query_);
             p->process(ctx);
@@ -223,6 +235,7 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
             }
         }
         if (gl_) gl_->setActiveLabel({});
+        setActivity({});
 
         std::int64_t delta = gpuBytesAllocated() - bytesBefore;
         auto held = std::find_if(gpuBytes_.begin(), gpuBytes_.end(),

@@ -3,6 +3,7 @@
 // only those that are invalid or whose inputs changed, and measures each.
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ public:
     /// Measure GL time with timer queries (default on when a GL context is given).
     void setGpuTiming(bool on) { gpuTiming_ = on; }
 
+    /// What runs right now, e.g. "'rc' (ReferenceRaycaster) was in process", or "" between
+    /// processors. Safe to call from any thread (the watchdog of `lucent run --timeout` does).
+    std::string activity() const;
+
     // NetworkObserver
     void processorRemoving(Processor& p) override;
 
@@ -68,6 +73,9 @@ private:
         std::int64_t bytes;
     };
     std::vector<Held> gpuBytes_;
+    void setActivity(std::string a);
+    mutable std::mutex activityMutex_;
+    std::string activity_;
 };
 
 }  // namespace lucent

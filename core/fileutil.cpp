@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <mutex>
+#include <set>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -13,20 +16,48 @@
 
 namespace lucent {
 
-std::filesystem::path temporarySibling(const std::filesystem::path& path) {
+namespace {
+std::timed_mutex g_pendingMutex;
+std::set<std::string>& pending() {
+    static std::set<std::string> p;
+    return p;
+}
+void forget(const std::filesystem::path& tmp) {
+    std::lock_guard<std::timed_mutex> lock(g_pendingMutex);
+    pending().erase(tmp.string());
+}
+}  // namespace
+
+std::filesystem::path temporarySibling(const std::filesystem::path& path, const std::string& suffix) {
     static std::atomic<unsigned> counter{0};
     auto name = "." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                std::to_string(counter++);
-    return path.parent_path() / name;
+                std::to_string(counter++) + suffix;
+    auto tmp = path.parent_path() / name;
+    std::lock_guard<std::timed_mutex> lock(g_pendingMutex);
+    pending().insert(tmp.string());
+    return tmp;
 }
 
 void commitTemporary(const std::filesystem::path& tmp, const std::filesystem::path& path) {
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
     if (ec) {
-        std::filesystem::remove(tmp, ec);
+        discardTemporary(tmp);
         throw Error(path.string() + ": cannot replace file: " + ec.message());
     }
+    forget(tmp);
+}
+
+void discardTemporary(const std::filesystem::path& tmp) {
+    ::unlink(tmp.c_str());
+    forget(tmp);
+}
+
+void removePendingTemporaries() {
+    if (!g_pendingMutex.try_lock_for(std::chrono::milliseconds(100))) return;
+    for (const auto& p : pending()) ::unlink(p.c_str());
+    pending().clear();
+    g_pendingMutex.unlock();
 }
 
 void writeFileAtomic(const std::filesystem::path& path, const std::string& contents) {
@@ -38,7 +69,11 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
     }
     auto tmp = temporarySibling(path);
     int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw Error(path.string() + ": cannot write: " + std::strerror(errno));
+    if (fd < 0) {
+        int err = errno;
+        forget(tmp);
+        throw Error(path.string() + ": cannot write: " + std::strerror(err));
+    }
     const char* p = contents.data();
     std::size_t left = contents.size();
     while (left > 0) {
@@ -47,7 +82,7 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
             if (errno == EINTR) continue;
             int err = errno;
             ::close(fd);
-            ::unlink(tmp.c_str());
+            discardTemporary(tmp);
             throw Error(path.string() + ": write failed: " + std::strerror(err));
         }
         p += n;
@@ -58,7 +93,7 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
     int closed = ::close(fd);  // always, even when fsync failed
     if (synced != 0 || closed != 0) {
         int err = synced != 0 ? syncErr : errno;
-        ::unlink(tmp.c_str());
+        discardTemporary(tmp);
         throw Error(path.string() + ": write failed: " + std::strerror(err));
     }
     commitTemporary(tmp, path);

@@ -9,9 +9,16 @@ namespace lucent {
 /// Throws Error naming the path and the system's reason.
 void writeFileAtomic(const std::filesystem::path& path, const std::string& contents);
 /// A temporary name in the same folder as `path` (same file system, so rename is atomic).
-std::filesystem::path temporarySibling(const std::filesystem::path& path);
+/// The name is remembered as pending until commitTemporary or discardTemporary. `suffix` is
+/// appended (image writers keep the extension, which picks the format).
+std::filesystem::path temporarySibling(const std::filesystem::path& path, const std::string& suffix = {});
 /// Renames tmp over path; on failure removes tmp and throws Error.
 void commitTemporary(const std::filesystem::path& tmp, const std::filesystem::path& path);
+/// Removes tmp (a failed write) and forgets it.
+void discardTemporary(const std::filesystem::path& tmp);
+/// Removes every pending temporary file (the watchdog calls it before ending the process).
+/// Never blocks for long: gives up after about 100 ms if another thread holds the list.
+void removePendingTemporaries();
 std::string readFile(const std::filesystem::path& path);
 
 }  // namespace lucent

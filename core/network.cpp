@@ -36,10 +36,23 @@ template <class F> void Network::notify(F&& f) {
     for (auto* o : obs) f(*o);
 }
 
+namespace {
+/// Names appear in paths ("name.port"), in --set and in XML attributes: no '.', no whitespace
+/// and no control characters (XML turns a carriage return into a newline on reading, so such a
+/// name would not survive a save; found by tests/fuzz/fuzz_networkxml).
+bool badNameCharacter(const std::string& name) {
+    for (char c : name) {
+        auto u = static_cast<unsigned char>(c);
+        if (c == '.' || c == ' ' || u < 0x20 || u == 0x7f) return true;
+    }
+    return false;
+}
+}  // namespace
+
 Processor& Network::addProcessor(std::unique_ptr<Processor> p, const std::string& name) {
     if (!p) throw Error("addProcessor: null processor");
     if (name.empty()) throw Error("a processor needs a name");
-    if (name.find_first_of(". \t\n") != std::string::npos)
+    if (badNameCharacter(name))
         throw Error("processor name '" + name + "' must not contain '.' or whitespace");
     if (processor(name))
         throw Error("duplicate processor name '" + name + "' (already used by " +
@@ -82,7 +95,7 @@ std::string Network::uniqueName(const std::string& base) const {
 
 void Network::renameProcessor(Processor& p, const std::string& newName) {
     if (newName == p.name()) return;
-    if (newName.empty() || newName.find_first_of(". \t\n") != std::string::npos)
+    if (newName.empty() || badNameCharacter(newName))
         throw Error("processor name '" + newName + "' must be non-empty without '.' or whitespace");
     if (processor(newName)) throw Error("duplicate processor name '" + newName + "'");
     p.name_ = newName;

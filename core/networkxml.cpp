@@ -199,7 +199,22 @@ std::unique_ptr<Network> loadNetwork(const std::filesystem::path& file,
                                      std::vector<NetworkIssue>* issues) {
     std::string xml;
     try {
+        // Refused before reading: a FIFO or a device would block or never end, and a huge file
+        // is no network.
+        std::error_code ec;
+        auto st = std::filesystem::status(file, ec);
+        if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+            throw NetworkLoadError({{file.string(), 0, "not a regular file"}});
+        auto size = std::filesystem::file_size(file, ec);
+        if (!ec && size > kMaxNetworkFileBytes)
+            throw NetworkLoadError({{file.string(), 0, "network file of " + std::to_string(size) +
+                                                           " bytes is larger than the limit of " +
+                                                           std::to_string(kMaxNetworkFileBytes)}});
         xml = readFile(file);
+    } catch (const NetworkLoadError& e) {
+        if (!issues) throw;
+        issues->insert(issues->end(), e.issues().begin(), e.issues().end());
+        return nullptr;
     } catch (const Error&) {
         std::error_code ec;
         std::string why = std::filesystem::exists(file, ec) ? "cannot read network file"
@@ -257,7 +272,17 @@ std::string serializeNetwork(const Network& net) {
     }
     tinyxml2::XMLPrinter printer;
     doc.Print(&printer);
-    return std::string(printer.CStr(), printer.CStrSize() > 0 ? printer.CStrSize() - 1 : 0);
+    std::string xml(printer.CStr(), printer.CStrSize() > 0 ? printer.CStrSize() - 1 : 0);
+    // tinyxml2 writes a carriage return in an attribute value as is, and XML reads it back as a
+    // newline. The document's own line breaks are plain newlines, so every '\r' belongs to a
+    // value: write it as a character reference (found by tests/fuzz/fuzz_networkxml).
+    std::string out;
+    out.reserve(xml.size());
+    for (char c : xml) {
+        if (c == '\r') out += "&#13;";
+        else out += c;
+    }
+    return out;
 }
 
 void saveNetwork(const Network& net, const std::filesystem::path& file) {

@@ -2,6 +2,7 @@
 // Network files (XML, see docs/network-format.md). Loading reports every problem with the
 // file and line; saving is deterministic (load -> save -> load -> save gives identical bytes)
 // and atomic.
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -15,6 +16,8 @@ namespace lucent {
 
 /// The version written by this Lucent; files with a higher version are refused.
 constexpr int kNetworkFormatVersion = 1;
+/// loadNetwork refuses larger files (and anything but a regular file) before reading them.
+constexpr std::uintmax_t kMaxNetworkFileBytes = std::uintmax_t(64) << 20;
 
 struct NetworkIssue {
     std::string file;

@@ -1,6 +1,8 @@
 #include "core/properties.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 
 #include "core/error.h"
 #include "core/network.h"
@@ -101,9 +103,11 @@ void ColorProperty::fromString(const std::string& raw) {
         glm::vec4 c(1.0f);
         for (std::size_t i = 0; i * 2 + 1 < s.size(); ++i) {
             std::string hex = s.substr(1 + i * 2, 2);
-            char* end = nullptr;
-            long v = std::strtol(hex.c_str(), &end, 16);
-            if (end != hex.c_str() + 2) throw ValueError(what() + ": '" + s + "' is not #rrggbb[aa]");
+            // Two hex digits exactly: strtol alone would also take " f", "+f" and "-1".
+            if (!std::isxdigit(static_cast<unsigned char>(hex[0])) ||
+                !std::isxdigit(static_cast<unsigned char>(hex[1])))
+                throw ValueError(what() + ": '" + s + "' is not #rrggbb[aa]");
+            long v = std::strtol(hex.c_str(), nullptr, 16);
             c[static_cast<int>(i)] = static_cast<float>(v) / 255.0f;
         }
         set(c);

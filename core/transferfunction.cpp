@@ -144,7 +144,11 @@ TransferFunction readVoreenTfi(const std::string& path) {
         }
     }
     if (keys.empty()) throw Error(path + ": the transfer function has no keys inside its domain");
-    return TransferFunction(std::move(keys));
+    try {
+        return TransferFunction(std::move(keys));
+    } catch (const ValueError& e) {  // e.g. a channel given as "nan"
+        throw Error(path + ": " + e.what());
+    }
 }
 
 TransferFunction readLucentTf(const std::string& path) {
@@ -178,7 +182,14 @@ TransferFunction readLucentTf(const std::string& path) {
 
 TransferFunction readTransferFunction(const std::string& path) {
     std::string ext = toLower(std::filesystem::path(path).extension().string());
-    if (!std::filesystem::exists(path)) throw Error(path + ": transfer function file not found");
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error(path + ": transfer function file not found");
+    // A FIFO or a device would block or never end; no transfer function needs megabytes.
+    if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": not a regular file");
+    auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxTransferFunctionFileBytes)
+        throw Error(path + ": transfer function file of " + std::to_string(size) +
+                    " bytes is larger than the limit of " + std::to_string(kMaxTransferFunctionFileBytes));
     if (ext == ".tfi") return readVoreenTfi(path);
     return readLucentTf(path);
 }

@@ -45,6 +45,8 @@ private:
 /// "x r g b a; x r g b a; ..." with shortest round-trip numbers.
 std::string transferFunctionToString(const TransferFunction& tf);
 TransferFunction transferFunctionFromString(const std::string& s);
+/// readTransferFunction refuses larger files (and anything but a regular file).
+constexpr std::uintmax_t kMaxTransferFunctionFileBytes = std::uintmax_t(16) << 20;
 /// Reads Lucent ".tf" text files (the string format, '#' comments) and Voreen ".tfi" XML.
 /// Errors name the file and line.
 TransferFunction readTransferFunction(const std::string& path);

@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/gl/gltexture.h"
+#include "core/memorybudget.h"
 
 namespace lucent {
 
@@ -82,10 +83,20 @@ T clampRound(double v) {
 
 Volume::Volume(glm::ivec3 dims, VoxelType type, glm::vec3 spacing)
     : dims_(dims), type_(type), spacing_(spacing) {
-    data_.resize(checkedVoxelCount(dims) * voxelTypeSize(type));
+    std::size_t bytes = checkedVoxelCount(dims) * voxelTypeSize(type);
+    // The memory budget is checked before the allocation (core/memorybudget.h).
+    reserveHostBytes(bytes, "a " + std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
+                                std::to_string(dims.z) + " " + voxelTypeName(type) + " volume");
+    try {
+        data_.resize(bytes);
+    } catch (...) {
+        releaseHostBytes(bytes);
+        throw;
+    }
 }
 
 Volume::~Volume() {
+    releaseHostBytes(data_.size());
     // A texture made under another (possibly destroyed) context must not be deleted here.
     if (texture_ && textureContext_ != GLContext::currentSerial()) texture_->abandon();
 }

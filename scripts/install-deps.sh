@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Idempotent dependency installer for Lucent on Debian 12 (run as root).
 # Installs only the packages that are missing; does nothing when all are present.
+#   --fuzz  also clang and its libFuzzer/sanitizer runtimes (scripts/fuzz.sh, CI)
 set -euo pipefail
 
 PACKAGES=(
@@ -12,6 +13,9 @@ PACKAGES=(
   xvfb xauth
   mricron-data
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES=(clang libclang-rt-dev)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -26,8 +26,10 @@ target_link_libraries(lucent_e2e_tests PRIVATE lucent_processors lucent_imageio 
   GTest::gtest_main)
 target_compile_definitions(lucent_e2e_tests PRIVATE
   LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  LUCENT_CLI="$<TARGET_FILE:lucent>" LUCENT_CMAKE_COMMAND="${CMAKE_COMMAND}")
-add_dependencies(lucent_e2e_tests lucent imageinvert anisotropic)
+  LUCENT_CLI="$<TARGET_FILE:lucent>" LUCENT_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  LUCENT_TEST_PLUGIN_DIR="${LUCENT_TEST_PLUGIN_DIR}")
+add_dependencies(lucent_e2e_tests lucent imageinvert anisotropic test_badabi test_badtag
+  test_throwing test_duplicate test_nosymbol test_datatype)
 gtest_discover_tests(lucent_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Stability suite: stiff and extreme cases, each on the GPU path and the CPU reference.

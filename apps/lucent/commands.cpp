@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <mutex>
+#include <optional>
 #include <cmath>
 #include <map>
 #include <cstdio>
@@ -9,9 +11,12 @@
 #include "core/evaluator.h"
 #include "core/io/volumeio.h"
 #include "core/json.h"
+#include "core/memorybudget.h"
 #include "core/networkxml.h"
 #include "core/properties.h"
+#include "core/setspec.h"
 #include "core/strutil.h"
+#include "core/watchdog.h"
 
 namespace lucent::cli {
 
@@ -32,20 +37,12 @@ std::string fixed(double v, int digits = 2) {
 
 /// Applies "--set processor.property=value".
 void applySet(Network& net, const std::string& spec) {
-    auto eq = spec.find('=');
-    if (eq == std::string::npos)
-        throw UsageError("--set '" + spec + "': expected processor.property=value");
-    std::string path = spec.substr(0, eq);
-    Property* prop = nullptr;
     try {
-        prop = &net.findProperty(path);
+        applySetting(net, spec);
+    } catch (const SettingSyntaxError& e) {
+        throw UsageError(std::string("--set ") + e.what());
     } catch (const Error& e) {
         throw UsageError(std::string("--set: ") + e.what());
-    }
-    try {
-        prop->fromString(spec.substr(eq + 1));
-    } catch (const ValueError& e) {
-        throw UsageError(std::string("--set: ") + e.what() + " (allowed: " + prop->constraints() + ")");
     }
 }
 
@@ -78,8 +75,33 @@ const char* kRunHelp =
     "  --timing               print per-processor CPU and GPU times\n"
     "  --json                 print one JSON object: outputs, processors (name, type, runs,\n"
     "                         cpu_ms, gpu_ms, gpu_bytes, stats), frame_ms_median, frames,\n"
-    "                         errors (times and stats are medians over the runs)\n"
-    "  --plugin-dir DIR       also load plugins from DIR (repeatable)\n";
+    "                         memory_budget_bytes, gpu_memory_budget_bytes, errors (times and\n"
+    "                         stats are medians over the runs)\n"
+    "  --plugin-dir DIR       also load plugins from DIR (repeatable)\n"
+    "  --memory-budget SIZE   host memory for volumes, e.g. 512M or 2G (default: half of\n"
+    "                         physical memory, or $LUCENT_MEMORY_BUDGET); larger volumes are\n"
+    "                         refused before they are read\n"
+    "  --gpu-memory-budget SIZE  GPU memory for textures and render targets (default: what the\n"
+    "                         driver reports, else as --memory-budget, or $LUCENT_GPU_MEMORY_BUDGET)\n"
+    "  --timeout SECONDS      give up after this long: print what was running and exit 1\n"
+    "                         (GL work cannot be interrupted, so the process ends at once)\n";
+
+/// --memory-budget / --gpu-memory-budget values.
+std::uint64_t parseBudget(const std::string& s, const std::string& flag) {
+    try {
+        return parseMemorySize(s, flag);
+    } catch (const ValueError& e) {
+        throw UsageError(e.what());
+    }
+}
+
+/// --timeout: positive seconds, at most a week.
+double parseTimeout(const std::string& s) {
+    double t = parseNumber(s, "--timeout");
+    if (!(t > 0.0) || t > 604800.0)
+        throw UsageError("--timeout: " + s + " is out of range (0, 604800] seconds");
+    return t;
+}
 
 }  // namespace
 
@@ -92,6 +114,7 @@ int runCommand(Args& args) {
     int frames = 1;
     double orbit = 0.0;
     bool timing = false, json = false;
+    double timeout = 0.0;
     std::vector<std::filesystem::path> pluginDirs;
 
     while (!args.done()) {
@@ -107,11 +130,38 @@ int runCommand(Args& args) {
         else if (args.toggle("--timing")) timing = true;
         else if (args.toggle("--json")) json = true;
         else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
+        else if (args.flag("--memory-budget"))
+            setHostMemoryBudget(parseBudget(args.value("--memory-budget"), "--memory-budget"));
+        else if (args.flag("--gpu-memory-budget"))
+            setGpuMemoryBudget(parseBudget(args.value("--gpu-memory-budget"), "--gpu-memory-budget"));
+        else if (args.flag("--timeout")) timeout = parseTimeout(args.value("--timeout"));
         else if (args.peek().rfind("-", 0) == 0 && args.peek() != "-") args.unknown();
         else if (networkPath.empty()) networkPath = args.positional();
         else args.unknown();
     }
     if (networkPath.empty()) throw UsageError("missing NETWORK");
+    // A malformed LUCENT_MEMORY_BUDGET is a usage error too, reported before any work.
+    try {
+        (void)hostMemoryBudget();
+        (void)gpuMemoryBudget();
+    } catch (const ValueError& e) {
+        throw UsageError(e.what());
+    }
+
+    // The watchdog covers everything from here on: loading, GL start-up, every frame.
+    std::mutex runningMutex;  // guards `running` against the evaluator's destruction
+    Evaluator* running = nullptr;
+    bool evaluated = false;
+    std::optional<Watchdog> watchdog;
+    if (timeout > 0.0)
+        watchdog.emplace(timeout, [&]() -> std::string {
+            std::lock_guard<std::mutex> lock(runningMutex);
+            if (!running)
+                return evaluated ? "finishing (no processor was running)"
+                                 : "loading the network (no processor was running)";
+            std::string a = running->activity();
+            return a.empty() ? "no processor was running (between processors or frames)" : a;
+        }, "lucent run");
 
     Runtime rt;
     rt.loadPlugins(pluginDirs);
@@ -134,6 +184,20 @@ int runCommand(Args& args) {
 
     rt.startGL(backend);
     Evaluator evaluator(*net, rt.gl.get(), rt.shaders.get());
+    struct Running {  // published to the watchdog for the evaluator's lifetime
+        std::mutex& m;
+        Evaluator*& r;
+        bool& done;
+        Running(std::mutex& m_, Evaluator*& r_, bool& d_, Evaluator* e) : m(m_), r(r_), done(d_) {
+            std::lock_guard<std::mutex> lock(m);
+            r = e;
+        }
+        ~Running() {
+            std::lock_guard<std::mutex> lock(m);
+            r = nullptr;
+            done = true;
+        }
+    } published(runningMutex, running, evaluated, &evaluator);
     if (evaluator.sinks().empty())
         std::cerr << "lucent run: warning: the network has no sink; nothing will run\n";
 
@@ -178,6 +242,8 @@ int runCommand(Args& args) {
         w.key("size").beginArray().value(net->imageSize().x).value(net->imageSize().y).endArray();
         w.key("frames").value(frames);
         w.key("frame_ms_median").value(median(frameMs));
+        w.key("memory_budget_bytes").value(static_cast<long long>(hostMemoryBudget()));
+        w.key("gpu_memory_budget_bytes").value(static_cast<long long>(gpuMemoryBudget()));
         w.key("outputs").beginArray();
         for (auto& o : outputs) w.value(o);
         w.endArray();
@@ -344,16 +410,25 @@ int infoCommand(Args& args) {
     bool json = false;
     while (!args.done()) {
         if (args.toggle("--help") || args.toggle("-h")) {
-            std::cout << "usage: lucent info VOLUME [--json]\n\n"
+            std::cout << "usage: lucent info VOLUME [--json] [--memory-budget SIZE]\n\n"
                          "Prints dimensions, voxel type, spacing, value range and memory size of a\n"
-                         "volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha).\n";
+                         "volume file (.dat, .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha). A volume larger\n"
+                         "than the memory budget (default: half of physical memory, or\n"
+                         "$LUCENT_MEMORY_BUDGET) is refused before it is read.\n";
             return 0;
         } else if (args.toggle("--json")) json = true;
+        else if (args.flag("--memory-budget"))
+            setHostMemoryBudget(parseBudget(args.value("--memory-budget"), "--memory-budget"));
         else if (args.peek().rfind("-", 0) == 0) args.unknown();
         else if (path.empty()) path = args.positional();
         else args.unknown();
     }
     if (path.empty()) throw UsageError("missing VOLUME");
+    try {
+        (void)hostMemoryBudget();
+    } catch (const ValueError& e) {
+        throw UsageError(e.what());
+    }
     auto v = readVolume(path);
     auto r = v->valueRange();
     if (json) {

@@ -4,6 +4,7 @@
 
 #include "core/gl/glcontext.h"
 #include "core/gl/gpumemory.h"
+#include "core/memorybudget.h"
 
 namespace lucent {
 
@@ -46,6 +47,7 @@ void Buffer::release() {
 }
 
 void Buffer::setData(std::size_t size, const void* data, GLenum usage) {
+    if (size > size_) checkGpuAllocation(size - size_, "a buffer of " + std::to_string(size) + " bytes");
     glNamedBufferData(id_, static_cast<GLsizeiptr>(size), data, usage);
     detail::addGpuBytes(static_cast<std::int64_t>(size) - static_cast<std::int64_t>(size_));
     size_ = size;

@@ -1,4 +1,5 @@
 #include "core/gl/glcontext.h"
+#include "core/memorybudget.h"
 
 #include <atomic>
 
@@ -88,6 +89,18 @@ std::unique_ptr<GLContext> GLContext::create(GLBackend backend) {
     std::unique_ptr<GLContext> ctx = backend == GLBackend::OSMesa ? detail::createOSMesaContext()
                                                                   : detail::createEGLContext();
     detail::installDebugCallback(*ctx);
+    // Drivers that report their dedicated memory set the default GPU budget (llvmpipe does not:
+    // its textures live in host memory, and the default stays a share of physical memory).
+    if (GLEW_NVX_gpu_memory_info) {
+        GLint kib = 0;
+        glGetIntegerv(GL_GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX, &kib);
+        if (kib > 0) setGpuMemoryReported(std::uint64_t(kib) * 1024);
+    } else if (GLEW_ATI_meminfo) {
+        GLint info[4] = {0, 0, 0, 0};  // free texture memory in KiB first
+        glGetIntegerv(GL_TEXTURE_FREE_MEMORY_ATI, info);
+        if (info[0] > 0) setGpuMemoryReported(std::uint64_t(info[0]) * 1024);
+    }
+    glGetError();
     return ctx;
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/gl/glcontext.h"
+#include "core/memorybudget.h"
 
 namespace lucent {
 
@@ -89,9 +90,11 @@ const char* internalFormatName(GLenum f) {
     }
 }
 
-Texture::Texture(GLenum target, GLenum internalFormat, std::size_t texels)
+Texture::Texture(GLenum target, GLenum internalFormat, std::size_t texels, const std::string& shape)
     : target_(target), internalFormat_(internalFormat),
       bytes_(texels * bytesPerTexel(internalFormat)) {
+    checkGpuAllocation(bytes_, std::string("a ") + shape + " " + internalFormatName(internalFormat) +
+                                   " texture");
     glCreateTextures(target, 1, &id_);
     if (!id_) throw GLError("glCreateTextures failed (is a GL context current?)");
     detail::addGpuBytes(static_cast<std::int64_t>(bytes_));
@@ -165,7 +168,8 @@ std::vector<float> readTexture(GLuint id, GLenum format, int components, std::si
 }  // namespace
 
 Texture1D::Texture1D(int width, GLenum internalFormat)
-    : Texture(GL_TEXTURE_1D, internalFormat, width > 0 ? static_cast<std::size_t>(width) : 0),
+    : Texture(GL_TEXTURE_1D, internalFormat, width > 0 ? static_cast<std::size_t>(width) : 0,
+              "1D " + std::to_string(width)),
       width_(width) {
     checkSize(width, "width");
     glTextureStorage1D(id_, 1, internalFormat, width);
@@ -184,7 +188,8 @@ std::vector<float> Texture1D::readFloats(int components) const {
 
 Texture2D::Texture2D(glm::ivec2 size, GLenum internalFormat)
     : Texture(GL_TEXTURE_2D, internalFormat,
-              size.x > 0 && size.y > 0 ? static_cast<std::size_t>(size.x) * size.y : 0),
+              size.x > 0 && size.y > 0 ? static_cast<std::size_t>(size.x) * size.y : 0,
+              "2D " + std::to_string(size.x) + "x" + std::to_string(size.y)),
       size_(size) {
     checkSize(size.x, "width");
     checkSize(size.y, "height");
@@ -208,7 +213,9 @@ Texture3D::Texture3D(glm::ivec3 dims, GLenum internalFormat, GLenum format, GLen
     : Texture(GL_TEXTURE_3D, internalFormat,
               dims.x > 0 && dims.y > 0 && dims.z > 0
                   ? static_cast<std::size_t>(dims.x) * dims.y * dims.z
-                  : 0),
+                  : 0,
+              "3D " + std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
+                  std::to_string(dims.z)),
       dims_(dims) {
     checkSize(dims.x, "width");
     checkSize(dims.y, "height");

@@ -4,6 +4,7 @@
 #include <GL/glew.h>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -36,7 +37,9 @@ public:
     void abandon();
 
 protected:
-    Texture(GLenum target, GLenum internalFormat, std::size_t texels);
+    /// Checks the GPU memory budget (core/memorybudget.h) before creating the texture;
+    /// `shape` names it in the error ("2D 512x512").
+    Texture(GLenum target, GLenum internalFormat, std::size_t texels, const std::string& shape);
     Texture(Texture&& o) noexcept;
     Texture& operator=(Texture&& o) noexcept;
     ~Texture();

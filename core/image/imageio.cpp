@@ -1,5 +1,6 @@
 #include "core/image/imageio.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -39,9 +40,6 @@ void writeImage(const std::filesystem::path& path, const Image& image, ImageBitD
     if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
         throw Error(path.string() + ": folder " + dir.string() + " does not exist");
 
-    // OIIO picks the format from the extension, so the temporary keeps it.
-    auto tmp = temporarySibling(path);
-    tmp += path.extension();
     auto out = OIIO::ImageOutput::create(path.string());
     if (!out) throw Error(path.string() + ": no image writer for '" + ext + "': " + OIIO::geterror());
     OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
@@ -50,11 +48,33 @@ void writeImage(const std::filesystem::path& path, const Image& image, ImageBitD
     std::vector<float> px = image.pixels;
     if (type == OIIO::TypeDesc::UINT8 || type == OIIO::TypeDesc::UINT16)
         for (float& v : px) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+
+    if (out->supports("ioproxy")) {
+        // Encode in memory, then write the bytes ourselves: OIIO's PNG writer ignores a failing
+        // write() (a full disk, a file-size limit) and reports success for a truncated file,
+        // whereas writeFileAtomic checks every write and the fsync before renaming into place.
+        std::vector<unsigned char> bytes;
+        OIIO::Filesystem::IOVecOutput proxy(bytes);
+        bool ok = out->set_ioproxy(&proxy) && out->open(path.string(), spec) &&
+                  out->write_image(OIIO::TypeDesc::FLOAT, px.data()) && out->close();
+        if (!ok) {
+            std::string err = out->geterror();
+            throw Error(path.string() + ": write failed: " + (err.empty() ? "unknown error" : err));
+        }
+        out.reset();
+        writeFileAtomic(path, std::string(bytes.begin(), bytes.end()));
+        return;
+    }
+
+    // Formats without I/O proxies write a temporary file themselves; OIIO picks the format
+    // from the extension, so the temporary keeps it.
+    auto tmp = temporarySibling(path, path.extension().string());
     bool ok = out->open(tmp.string(), spec) &&
               out->write_image(OIIO::TypeDesc::FLOAT, px.data()) && out->close();
     if (!ok) {
         std::string err = out->geterror();
-        std::filesystem::remove(tmp, ec);
+        out.reset();  // closes the file before it is removed
+        discardTemporary(tmp);
         throw Error(path.string() + ": write failed: " + (err.empty() ? "unknown error" : err));
     }
     commitTemporary(tmp, path);

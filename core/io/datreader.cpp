@@ -72,8 +72,7 @@ std::shared_ptr<Volume> readDat(const std::string& path, const VolumeReadOptions
         if (toks.size() != 3) fail(w, "expected 3 values, found " + std::to_string(toks.size()));
         for (int a = 0; a < 3; ++a) {
             double s = parseReal(w, toks[a]);
-            if (!(s > 0.0) || !std::isfinite(s)) fail(w, "spacing '" + toks[a] + "' must be positive");
-            spacing[a] = static_cast<float>(s);
+            if (!spacingToFloat(s, spacing[a])) fail(w, "spacing '" + toks[a] + "' " + kSpacingRule);
         }
     }
     if (auto it = fields.find("objectmodel"); it != fields.end() && toLower(it->second.value) != "i")

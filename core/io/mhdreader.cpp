@@ -98,8 +98,7 @@ std::shared_ptr<Volume> readMhd(const std::string& path, const VolumeReadOptions
         if (toks.size() != 3) fail(w, "expected 3 values, found " + std::to_string(toks.size()));
         for (int a = 0; a < 3; ++a) {
             double s = parseReal(w, toks[a]);
-            if (!(s > 0.0) || !std::isfinite(s)) fail(w, "spacing '" + toks[a] + "' must be positive");
-            spacing[a] = static_cast<float>(s);
+            if (!spacingToFloat(s, spacing[a])) fail(w, "spacing '" + toks[a] + "' " + kSpacingRule);
         }
     }
 
@@ -141,6 +140,7 @@ std::shared_ptr<Volume> readMhd(const std::string& path, const VolumeReadOptions
             if (compressed) {
                 start += static_cast<std::uint64_t>(headerSize);
                 if (start > size) fail(path, "data file '" + dataFile + "' is shorter than its HeaderSize");
+                checkCompressedCapacity(path, dataFile, start, bytes);
             } else if (headerSize == -1) {
                 if (size < start + bytes)
                     fail(path, "data file '" + dataFile + "' is truncated: expected " + std::to_string(bytes) +

@@ -80,7 +80,8 @@ std::shared_ptr<Volume> readNifti(const std::string& path, const VolumeReadOptio
     auto vol = loadVolume(
         dimW, dims, type, little, spacing, opts.maxBytes,
         [&](std::size_t bytes) {
-            if (gz) dataFileSize(path, "image file", dataFile);
+            // The gzip stream holds the header and the data: both must inflate from it.
+            if (gz) checkCompressedCapacity(path, dataFile, 0, bytes + offset < offset ? ~std::uint64_t(0) : bytes + offset);
             else checkRaw(path, dataFile, offset, bytes);
         },
         [&](void* dst, std::size_t bytes) {

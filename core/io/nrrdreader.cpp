@@ -173,8 +173,8 @@ std::shared_ptr<Volume> readNrrd(const std::string& path, const VolumeReadOption
             const std::string& item = items[first + a];
             if (item == "none") fail(w, "axis " + std::to_string(first + a) + " needs a direction, found 'none'");
             double len = vectorLength(w, item);
-            if (!(len > 0.0) || !std::isfinite(len)) fail(w, "direction '" + item + "' must have positive length");
-            spacing[a] = static_cast<float>(len);
+            if (!spacingToFloat(len, spacing[a]))
+                fail(w, "direction '" + item + "': its length " + kSpacingRule);
         }
     } else if (fields.count("spacings")) {
         Where w = where("spacings");
@@ -185,8 +185,7 @@ std::shared_ptr<Volume> readNrrd(const std::string& path, const VolumeReadOption
             double s = parseReal(w, toks[first + a]);
             // NRRD writes "nan" for axes without spacing; those keep 1.
             if (std::isnan(s)) continue;
-            if (!(s > 0.0) || !std::isfinite(s)) fail(w, "spacing '" + toks[first + a] + "' must be positive");
-            spacing[a] = static_cast<float>(s);
+            if (!spacingToFloat(s, spacing[a])) fail(w, "spacing '" + toks[first + a] + "' " + kSpacingRule);
         }
     }
 
@@ -237,7 +236,10 @@ std::shared_ptr<Volume> readNrrd(const std::string& path, const VolumeReadOption
         [&](std::size_t bytes) {
             start = skipLines(path, dataFile, start, lineSkip);
             if (gzip) {
-                dataFileSize(path, "data file", dataFile);
+                // "byte skip" counts decompressed bytes, which must be inflated too.
+                std::uint64_t skip = static_cast<std::uint64_t>(byteSkip);
+                std::uint64_t total = bytes + skip < skip ? ~std::uint64_t(0) : bytes + skip;
+                checkCompressedCapacity(path, dataFile, start, total);
             } else if (byteSkip == -1) {
                 std::uint64_t size = dataFileSize(path, "data file", dataFile);
                 if (size < start + bytes)

@@ -12,6 +12,8 @@
 
 #include <zlib.h>
 
+#include "core/memorybudget.h"
+
 namespace fs = std::filesystem;
 
 namespace lucent::io {
@@ -89,8 +91,11 @@ HeaderReader::HeaderReader(const std::string& path) : path_(path), in_(path, std
 }
 
 bool HeaderReader::next(std::string& line) {
-    // Headers are short; a "line" this long means we are reading binary data.
+    // Headers are short; a "line" this long means we are reading binary data, and a header
+    // this long is not one (the readers keep its fields in memory).
     constexpr std::size_t kMaxLine = 1 << 16;
+    constexpr std::uint64_t kMaxHeader = 1 << 20;
+    if (offset_ > kMaxHeader) fail(Where{path_, line_ + 1}, "header longer than 1 MiB (binary data in header?)");
     line.clear();
     std::streambuf* sb = in_.rdbuf();
     bool any = false;
@@ -106,6 +111,15 @@ bool HeaderReader::next(std::string& line) {
     if (!any) return false;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     ++line_;
+    return true;
+}
+
+bool spacingToFloat(double s, float& out) {
+    // Range-check in double first: converting an out-of-range double to float is undefined.
+    if (!(s > 0.0) || !(s <= double(std::numeric_limits<float>::max()))) return false;
+    float f = static_cast<float>(s);
+    if (!(f > 0.0f) || !std::isfinite(f)) return false;
+    out = f;
     return true;
 }
 
@@ -171,9 +185,14 @@ std::size_t checkedVolumeBytes(const Where& w, const std::vector<long long>& dim
     for (long long d : dims)
         if (!checkedMul(bytes, static_cast<std::size_t>(d), bytes))
             fail(w, shape + " voxels of " + std::to_string(typeSize) + " bytes overflow the address space");
-    if (bytes > maxBytes)
+    const bool budget = maxBytes == 0;
+    const std::size_t limit = budget ? static_cast<std::size_t>(hostMemoryBudget()) : maxBytes;
+    if (bytes > limit)
         fail(w, shape + " voxels of " + std::to_string(typeSize) + " bytes need " + std::to_string(bytes) +
-                    " bytes, more than the limit of " + std::to_string(maxBytes));
+                    " bytes, more than the limit of " + std::to_string(limit) +
+                    (budget ? " (the memory budget, " + formatMemorySize(limit) + ", from " +
+                                  hostMemoryBudgetSource() + "; raise it with --memory-budget or LUCENT_MEMORY_BUDGET)"
+                            : std::string()));
     return bytes;
 }
 
@@ -203,6 +222,19 @@ void checkRaw(const std::string& headerPath, const std::string& file, std::uint6
         fail(headerPath, "data file '" + file + "' is truncated: expected " + std::to_string(bytes) +
                              " bytes" + skip + ", found " + std::to_string(found));
     }
+}
+
+void checkCompressedCapacity(const std::string& headerPath, const std::string& file,
+                             std::uint64_t offset, std::uint64_t bytes) {
+    // Deflate's largest expansion is 1032:1 (258-byte matches at about 2 bits each); the slack
+    // covers gzip headers and trailers of concatenated members.
+    constexpr std::uint64_t kMaxRatio = 1032;
+    std::uint64_t size = dataFileSize(headerPath, "data file", file);
+    std::uint64_t compressed = offset < size ? size - offset : 0;
+    if (compressed > (std::numeric_limits<std::uint64_t>::max() - 4096) / kMaxRatio) return;
+    if (bytes > compressed * kMaxRatio + 4096)
+        fail(headerPath, "compressed data in '" + file + "' is too short: " + std::to_string(compressed) +
+                             " bytes cannot inflate to the " + std::to_string(bytes) + " bytes the header claims");
 }
 
 void readRaw(const std::string& headerPath, const std::string& file, std::uint64_t offset,

@@ -61,6 +61,12 @@ private:
     std::uint64_t offset_ = 0;
 };
 
+/// Converts a parsed spacing to float: false unless it is positive and finite as a float
+/// (1e39 would become infinity and 1e-50 zero; found by tests/fuzz/fuzz_dat).
+bool spacingToFloat(double s, float& out);
+/// The rule spacingToFloat enforces, for messages.
+constexpr const char* kSpacingRule = "must be positive and finite in single precision (up to 3.4e38)";
+
 /// Scalar types as stored on disk; some are converted on load (see storageType).
 enum class DiskType { UInt8, Int8, UInt16, Int16, UInt32, Int32, Float32, Float64 };
 std::size_t diskTypeSize(DiskType t);
@@ -73,7 +79,8 @@ VoxelType storageType(DiskType t);
 bool checkedMul(std::size_t a, std::size_t b, std::size_t& out);
 
 /// Validates dims (each 1..kMaxAxis) and returns the byte count of dims * typeSize, failing
-/// (naming w) when it overflows or exceeds maxBytes. Call before allocating anything.
+/// (naming w) when it overflows or exceeds maxBytes (0: the host memory budget). Call before
+/// allocating anything.
 std::size_t checkedVolumeBytes(const Where& w, const std::vector<long long>& dims,
                                std::size_t typeSize, std::size_t maxBytes);
 
@@ -88,6 +95,11 @@ std::string resolveRelative(const std::string& headerPath, const std::string& fi
 /// with "expected N bytes, found M".
 void checkRaw(const std::string& headerPath, const std::string& file, std::uint64_t offset,
               std::size_t bytes);
+/// Fails unless the gzip/zlib data from `offset` of `file` on is large enough to inflate to
+/// `bytes` bytes (deflate expands at most 1032:1), so a tiny file cannot make a reader
+/// allocate a huge volume that it would only find truncated later.
+void checkCompressedCapacity(const std::string& headerPath, const std::string& file,
+                             std::uint64_t offset, std::uint64_t bytes);
 /// Reads exactly `bytes` bytes at `offset` of `file` into dst, after checkRaw.
 void readRaw(const std::string& headerPath, const std::string& file, std::uint64_t offset,
              std::size_t bytes, void* dst);

@@ -23,6 +23,8 @@ std::shared_ptr<Volume> readVolume(const std::string& path, const VolumeReadOpti
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) io::fail(path, "file not found");
     if (std::filesystem::is_directory(path, ec)) io::fail(path, "is a folder, not a volume file");
+    // A FIFO or a device would block or never end.
+    if (!std::filesystem::is_regular_file(path, ec)) io::fail(path, "is not a regular file");
 
     std::string lower = io::toLower(path);
     std::shared_ptr<Volume> vol;

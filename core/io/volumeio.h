@@ -22,7 +22,8 @@ public:
 
 struct VolumeReadOptions {
     /// Refuse volumes whose voxel data would exceed this many bytes (checked before allocation).
-    std::size_t maxBytes = std::size_t(8) << 30;
+    /// 0: the host memory budget (hostMemoryBudget(), core/memorybudget.h).
+    std::size_t maxBytes = 0;
 };
 
 /// Reads by extension: .dat (Voreen, with its .raw), .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha.

@@ -15,8 +15,9 @@ struct CliResult {
     std::string out;  // stdout and stderr together
 };
 
-inline CliResult runLucent(const std::string& args) {
-    std::string cmd = std::string(LUCENT_CLI) + " " + args + " 2>&1";
+/// `env` is put before the command, e.g. "LUCENT_MEMORY_BUDGET=1G ".
+inline CliResult runLucent(const std::string& args, const std::string& env = "") {
+    std::string cmd = env + std::string(LUCENT_CLI) + " " + args + " 2>&1";
     CliResult r;
     FILE* p = ::popen(cmd.c_str(), "r");
     if (!p) return r;

@@ -1,0 +1,11 @@
+# libFuzzer targets (configured only with LUCENT_FUZZ=ON; scripts/fuzz.sh builds and runs them).
+# One executable per fuzz_*.cpp, linked with libFuzzer's main; the libraries they use are built
+# with -fsanitize=fuzzer-no-link,address,undefined by the top-level CMakeLists.txt.
+file(GLOB LUCENT_FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${LUCENT_FUZZ_TARGETS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lucent_processors lucent_core lucent_nifti)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endforeach()

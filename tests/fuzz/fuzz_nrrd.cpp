@@ -1,0 +1,8 @@
+// libFuzzer target: the nrrd volume reader (core/io/nrrdreader.cpp). The input is the
+// header, optionally followed by "@@DATA@@\n" and the contents of the data file v.raw.
+#include "tests/fuzz/fuzzvolume.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    lucent::fuzz::readVolumeInput(data, size, "v.nrrd", "v.raw");
+    return 0;
+}
