@@ -34,7 +34,10 @@ public:
 
     /// Lookup table texture (RGBA32F, `resolution` texels covering [0,1] at texel centres),
     /// built on first use with a current GL context and cached until the keys change.
-    const Texture1D& texture(int resolution = 1024) const;
+    const Texture1D& texture(int resolution = kTableSize) const;
+    /// The lookup table size every shader that classifies uses, so raycasters, shadow rays
+    /// and the shadow processors see the same opacities.
+    static constexpr int kTableSize = 1024;
 
 private:
     std::vector<TFKey> keys_;

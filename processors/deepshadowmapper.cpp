@@ -16,11 +16,6 @@ namespace lucent {
 
 static_assert(DeepShadowMap::kUnused == kDeepShadowUnused);
 
-namespace {
-// The Raycaster's transfer-function table resolution: the same opacities as its shadow rays.
-constexpr int kTFResolution = 1024;
-}  // namespace
-
 DeepShadowMapper::DeepShadowMapper()
     : light("light", "Light", "Light source (link with the Raycaster)", Light{}),
       resolution("resolution", "Resolution", "Texels per side of the map", 256, 1, 4096),
@@ -117,7 +112,7 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     }
 
     vol->texture().bind(0);
-    tfData->texture(kTFResolution).bind(1);
+    tfData->texture().bind(1);
     glBindImageTexture(0, out->points->id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32F);
     program->dispatch(GLuint((res + 7) / 8), GLuint((res + 7) / 8));
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |

@@ -49,7 +49,6 @@ std::vector<OptionProperty::Option> raycasterGradientOptions() {
     opts.push_back({"precomputed", "Precomputed (gradients inport)"});
     return opts;
 }
-constexpr int kTFResolution = 1024;
 }  // namespace
 
 Raycaster::Raycaster()
@@ -207,7 +206,7 @@ void Raycaster::process(ProcessContext& ctx) {
         setGradientUniforms(*program, frame, vol->dims());
         setShadingUniforms(*program, light.get(),
                            {ka.get(), kd.get(), ks.get(), shininess.get()}, camera.get());
-        program->setUniform("tfTexelSize", 1.0f / float(kTFResolution));
+        program->setUniform("tfTexelSize", 1.0f / float(TransferFunction::kTableSize));
         if (shadowMode != "none")
             setShadowRayUniforms(*program, light.get(), frame.textureToWorld,
                                  {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});
@@ -232,7 +231,7 @@ void Raycaster::process(ProcessContext& ctx) {
     entryRT->color().bind(0);
     exitRT->color().bind(1);
     vol->texture().bind(2);
-    tfData->texture(kTFResolution).bind(3);
+    tfData->texture().bind(3);
     if (grads) grads->texture->bind(4);
     if (smap) smap->depth->bind(5);
     if (dsm) dsm->points->bind(5);

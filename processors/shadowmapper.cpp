@@ -7,10 +7,6 @@
 
 namespace lucent {
 
-namespace {
-constexpr int kTFResolution = 1024;
-}
-
 ShadowMapper::ShadowMapper()
     : light("light", "Light", "Light source (link with the Raycaster)", Light{}),
       resolution("resolution", "Resolution", "Texels per side", 512, 1, 8192),
@@ -56,7 +52,7 @@ void ShadowMapper::process(ProcessContext& ctx) {
         program->setUniform("threshold", threshold.get());
         program->setUniform("noOccluder", ShadowMap::kNoOccluder);
         vol->texture().bind(2);
-        tfData->texture(kTFResolution).bind(3);
+        tfData->texture().bind(3);
         glBindImageTexture(0, depth_->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
         program->dispatch(GLuint(res + 7) / 8, GLuint(res + 7) / 8);
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

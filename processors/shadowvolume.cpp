@@ -9,10 +9,6 @@
 
 namespace lucent {
 
-namespace {
-constexpr int kTFResolution = 1024;
-}
-
 ShadowVolumeProcessor::ShadowVolumeProcessor()
     : light("light", "Light", "Light source (link with the Raycaster)", Light{}),
       resolution("resolution", "Resolution", "Cells along the longest axis", 128, 1, 1024),
@@ -62,7 +58,7 @@ void ShadowVolumeProcessor::process(ProcessContext& ctx) {
     program->setUniform("volumeDims", glm::vec3(vol->dims()));
     program->setUniform("volumeToTF", volumeTextureToTF(*vol));
     vol->texture().bind(2);
-    tfData->texture(kTFResolution).bind(3);
+    tfData->texture().bind(3);
     glBindImageTexture(0, out->transmittance->id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, internal);
     program->dispatch(GLuint(grid.x + 3) / 4, GLuint(grid.y + 3) / 4, GLuint(grid.z + 3) / 4);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

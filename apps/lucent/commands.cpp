@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "apps/lucent/cli.h"
+#include "apps/lucent/frames.h"
 #include "core/error.h"
 #include "core/evaluator.h"
 #include "core/io/volumeio.h"
@@ -22,12 +23,9 @@ namespace lucent::cli {
 
 namespace {
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+/// The median, 0 without values: what `run --json` has always written for processors that
+/// did not run (frames.h's median gives NaN, which bench and sweep write as null).
+double medianOrZero(std::vector<double> v) { return v.empty() ? 0.0 : median(std::move(v)); }
 
 std::string fixed(double v, int digits = 2) {
     char buf[64];
@@ -46,19 +44,6 @@ void applySet(Network& net, const std::string& spec) {
     }
 }
 
-/// Turns every camera about its center: linked cameras follow their partner, which leaves
-/// them equal, so each one turns once.
-void orbitCameras(Network& net, float degrees) {
-    std::vector<std::pair<CameraProperty*, Camera>> next;
-    for (auto& p : net.processors())
-        for (auto* prop : p->properties())
-            if (auto* cam = dynamic_cast<CameraProperty*>(prop)) {
-                Camera c = cam->get();
-                c.orbit(degrees);
-                next.emplace_back(cam, c);
-            }
-    for (auto& [cam, c] : next) cam->set(c);
-}
 
 const char* kRunHelp =
     "usage: lucent run NETWORK [options]\n"
@@ -241,7 +226,7 @@ int runCommand(Args& args) {
         w.key("renderer").value(rt.gl->renderer());
         w.key("size").beginArray().value(net->imageSize().x).value(net->imageSize().y).endArray();
         w.key("frames").value(frames);
-        w.key("frame_ms_median").value(median(frameMs));
+        w.key("frame_ms_median").value(medianOrZero(frameMs));
         w.key("memory_budget_bytes").value(static_cast<long long>(hostMemoryBudget()));
         w.key("gpu_memory_budget_bytes").value(static_cast<long long>(gpuMemoryBudget()));
         w.key("outputs").beginArray();
@@ -254,12 +239,12 @@ int runCommand(Args& args) {
             w.key("name").value(p->name());
             w.key("type").value(p->info().type);
             w.key("runs").value(s.runs);
-            w.key("cpu_ms").value(median(s.cpu));
-            w.key("gpu_ms").value(median(s.gpu));
+            w.key("cpu_ms").value(medianOrZero(s.cpu));
+            w.key("gpu_ms").value(medianOrZero(s.gpu));
             w.key("gpu_bytes").value(static_cast<long long>(s.gpuBytes));
             if (!s.stats.empty()) {
                 w.key("stats").beginObject();
-                for (auto& [k, v] : s.stats) w.key(k).value(median(v));
+                for (auto& [k, v] : s.stats) w.key(k).value(medianOrZero(v));
                 w.endObject();
             }
             w.endObject();
@@ -278,16 +263,16 @@ int runCommand(Args& args) {
             for (auto& p : net->processors()) {
                 Stats& s = stats[p.get()];
                 std::printf("%-20s %-18s %5d %10s %10s", p->name().c_str(),
-                            p->info().type.c_str(), s.runs, fixed(median(s.cpu)).c_str(),
-                            fixed(median(s.gpu)).c_str());
+                            p->info().type.c_str(), s.runs, fixed(medianOrZero(s.cpu)).c_str(),
+                            fixed(medianOrZero(s.gpu)).c_str());
                 auto samples = s.stats.find("samples");
-                if (samples != s.stats.end() && median(s.cpu) > 0.0) {
-                    double n = median(samples->second);
-                    std::printf("  %.0f samples, %.1f M samples/s", n, n / median(s.cpu) / 1e3);
+                if (samples != s.stats.end() && medianOrZero(s.cpu) > 0.0) {
+                    double n = medianOrZero(samples->second);
+                    std::printf("  %.0f samples, %.1f M samples/s", n, n / medianOrZero(s.cpu) / 1e3);
                 }
                 std::printf("\n");
             }
-            std::printf("frame median: %s ms over %d frame(s)\n", fixed(median(frameMs)).c_str(),
+            std::printf("frame median: %s ms over %d frame(s)\n", fixed(medianOrZero(frameMs)).c_str(),
                         frames);
         }
     }

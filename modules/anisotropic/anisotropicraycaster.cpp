@@ -8,7 +8,6 @@
 namespace lucent {
 
 namespace {
-constexpr int kTFResolution = 1024;
 
 /// The Raycaster's on-the-fly gradient filters (processors/raycaster.cpp), which a plugin
 /// cannot link: same keys, same lib/gradients.glsl GRADIENT_METHOD values.
@@ -110,7 +109,7 @@ void AnisotropicRaycaster::process(ProcessContext& ctx) {
     entryRT->color().bind(0);
     exitRT->color().bind(1);
     vol->texture().bind(2);
-    tfData->texture(kTFResolution).bind(3);
+    tfData->texture().bind(3);
 
     target_->activate();
     glDisable(GL_BLEND);
