@@ -165,6 +165,7 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
         ctx.imageSize = network_.imageSize();
         ctx.level = maxLevel(p->invalidationLevel(), InvalidationLevel::InvalidResult);
         ctx.evaluation = report.evaluation;
+        if (progress_) ctx.progress = [this, p](double f) { progress_(*p, f); };
         if (gl_) {
             gl_->setActiveLabel(p->label());
             gl_->checkErrors();  // errors left by others must not be blamed on p

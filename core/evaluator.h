@@ -2,6 +2,7 @@
 // The evaluator: schedules the processors that the sinks need in topological order, runs
 // only those that are invalid or whose inputs changed, and measures each.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -54,6 +55,10 @@ public:
     /// Measure GL time with timer queries (default on when a GL context is given).
     void setGpuTiming(bool on) { gpuTiming_ = on; }
 
+    /// Hears ProcessContext::reportProgress of every processor while it runs (same thread).
+    using ProgressCallback = std::function<void(const Processor&, double fraction)>;
+    void setProgressCallback(ProgressCallback cb) { progress_ = std::move(cb); }
+
     /// What runs right now, e.g. "'rc' (ReferenceRaycaster) was in process", or "" between
     /// processors. Safe to call from any thread (the watchdog of `lucent run --timeout` does).
     std::string activity() const;
@@ -66,6 +71,7 @@ private:
     GLContext* gl_;
     ShaderManager* shaders_;
     bool gpuTiming_;
+    ProgressCallback progress_;
     std::uint64_t evaluations_ = 0;
     unsigned query_ = 0;
     struct Held {

@@ -3,6 +3,7 @@
 // members, registers them in its constructor, and implements process(). It knows nothing of
 // the editor or the command line.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -41,6 +42,13 @@ struct ProcessContext {
     /// Counters a processor measured while it ran ("samples": volume samples taken, ...);
     /// reported per processor by the evaluator and `lucent run --json`.
     std::map<std::string, double> stats;
+    /// Long steps (preprocessing) report their finished fraction in [0,1] here, from the
+    /// thread that runs process(); the evaluator forwards it to its progress callback (a
+    /// bar in `lucent run`, the editor's status bar). Empty when nobody listens.
+    std::function<void(double fraction)> progress;
+    void reportProgress(double fraction) const {
+        if (progress) progress(fraction);
+    }
 };
 
 /// Declares the static metadata of a processor class:

@@ -6,6 +6,7 @@
 #include "processors/gradientprecompute.h"
 #include "processors/imagewriter.h"
 #include "processors/raycaster.h"
+#include "processors/raytracer.h"
 #include "processors/referenceraycaster.h"
 #include "processors/shadowmapper.h"
 #include "processors/shadowvolume.h"
@@ -19,6 +20,7 @@ void registerBuiltinProcessors(ProcessorRegistry& r) {
     r.add<TransferFunctionSource>();
     r.add<EntryExitPoints>();
     r.add<Raycaster>();
+    r.add<RayTracer>();
     r.add<ReferenceRaycaster>();
     r.add<GradientPrecompute>();
     r.add<DeepShadowMapper>();

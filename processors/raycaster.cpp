@@ -62,8 +62,10 @@ Raycaster::Raycaster()
       camera("camera", "Camera", "View (link with EntryExitPoints)",
              Camera{{0.0f, 0.0f, 4.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}),
       shading("shading", "Shading", "none or Blinn-Phong",
-              {{"none", "None"}, {"phong", "Blinn-Phong"}}, "none",
-              InvalidationLevel::InvalidProgram),
+              {{"none", "None"},
+               {"phong", "Blinn-Phong"},
+               {"colorBleeding", "Color bleeding (colorBleeding inport)"}},
+              "none", InvalidationLevel::InvalidProgram),
       ambient("ambient", "Ambient", "Ambient term", true, InvalidationLevel::InvalidProgram),
       diffuse("diffuse", "Diffuse", "Diffuse term", true, InvalidationLevel::InvalidProgram),
       specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidProgram),
@@ -101,6 +103,7 @@ Raycaster::Raycaster()
     addPort(shadowMap);
     addPort(deepShadowMap);
     addPort(shadowVolume);
+    addPort(colorBleeding);
     addPort(image);
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
@@ -115,10 +118,11 @@ Raycaster::Raycaster()
 
 bool Raycaster::usesInport(const InportBase& in) const {
     const bool shaded = shading.get() != "none";
-    if (&in == &gradients) return shaded && gradient.get() == "precomputed";
+    if (&in == &gradients) return needsGradients() && gradient.get() == "precomputed";
     if (&in == &shadowMap) return shaded && shadows.get() == "shadowMap";
     if (&in == &deepShadowMap) return shaded && shadows.get() == "deepShadowMap";
     if (&in == &shadowVolume) return shaded && shadows.get() == "shadowVolume";
+    if (&in == &colorBleeding) return shading.get() == "colorBleeding";
     return true;
 }
 
@@ -127,53 +131,58 @@ void Raycaster::initialize(ProcessContext&) { empty_ = std::make_unique<VertexAr
 std::map<std::string, std::string> Raycaster::shaderDefines() const {
     std::map<std::string, std::string> d;
     if (countSamples.get()) d["COUNT_SAMPLES"] = "1";
-    if (shading.get() == "none") return d;  // no gradient or lighting code at all
+    if (needsGradients()) {
+        if (gradient.get() == "precomputed") d["GRADIENT_PRECOMPUTED"] = "1";
+        else d["GRADIENT_METHOD"] = gradientMethodDefine(gradient.get());
+        if (gradientSource.get() == "alpha") d["GRADIENT_FROM_ALPHA"] = "1";
+    }
+    if (shading.get() == "none") return d;  // no lighting code at all
     d["SHADING"] = "1";
     d["SHADE_AMBIENT"] = ambient.get() ? "1" : "0";
     d["SHADE_DIFFUSE"] = diffuse.get() ? "1" : "0";
     d["SHADE_SPECULAR"] = specular.get() && ks.get() > 0.0f ? "1" : "0";
-    if (gradient.get() == "precomputed") d["GRADIENT_PRECOMPUTED"] = "1";
-    else d["GRADIENT_METHOD"] = gradientMethodDefine(gradient.get());
-    if (gradientSource.get() == "alpha") d["GRADIENT_FROM_ALPHA"] = "1";
     if (shadows.get() != "none") d["SHADOW_MODE"] = shadowModeDefine(shadows.get());
+    if (shading.get() == "colorBleeding") d["COLOR_BLEEDING"] = "1";
     return d;
 }
 
-void Raycaster::process(ProcessContext& ctx) {
-    auto vol = volume.data();
-    auto entryRT = entry.data();
-    auto exitRT = exit.data();
-    auto tfData = tf.data();
-    const bool shaded = shading.get() != "none";
-    const bool precomputed = shaded && gradient.get() == "precomputed";
-    std::shared_ptr<const GradientVolume> grads;
-    if (precomputed) {
-        grads = gradients.data();
-        if (!grads)
+Raycaster::Inputs Raycaster::gatherInputs() const {
+    Inputs in;
+    in.volume = volume.data();
+    in.entry = entry.data();
+    in.exit = exit.data();
+    in.tf = tf.data();
+    const Volume& vol = *in.volume;
+    const std::string& mode = shading.get();
+    const bool shaded = mode != "none";
+    if (needsGradients() && gradient.get() == "precomputed") {
+        in.gradients = gradients.data();
+        if (!in.gradients)
             throw Error("gradient is 'precomputed' but the gradients inport has no data "
                         "(connect a GradientPrecompute)");
-        if (grads->dims != vol->dims())
-            throw Error("precomputed gradients are " + std::to_string(grads->dims.x) + "x" +
-                        std::to_string(grads->dims.y) + "x" + std::to_string(grads->dims.z) +
-                        " but the volume is " + std::to_string(vol->dims().x) + "x" +
-                        std::to_string(vol->dims().y) + "x" + std::to_string(vol->dims().z));
+        if (in.gradients->dims != vol.dims())
+            throw Error("precomputed gradients are " + std::to_string(in.gradients->dims.x) + "x" +
+                        std::to_string(in.gradients->dims.y) + "x" +
+                        std::to_string(in.gradients->dims.z) + " but the volume is " +
+                        std::to_string(vol.dims().x) + "x" + std::to_string(vol.dims().y) + "x" +
+                        std::to_string(vol.dims().z));
     }
+    if (mode == "colorBleeding" && !(in.colorBleeding = colorBleeding.data()))
+        throw Error("shading is 'colorBleeding' but the colorBleeding inport has no data "
+                    "(connect a ColorBleeding)");
     const std::string shadowMode = shadows.get();
     if (shadowMode != "none" && !shaded)
         throw Error("shadows '" + shadowMode + "' need shading 'phong' (shadows dim the diffuse "
                     "and specular light)");
-    std::shared_ptr<const ShadowMap> smap;
-    std::shared_ptr<const DeepShadowMap> dsm;
-    std::shared_ptr<const ShadowVolume> svol;
     auto missing = [&](const char* port, const char* producer) {
         return Error("shadows is '" + shadowMode + "' but the " + port +
                      " inport has no data (connect a " + producer + ")");
     };
-    if (shaded && shadowMode == "shadowMap" && !(smap = shadowMap.data()))
+    if (shaded && shadowMode == "shadowMap" && !(in.shadowMap = shadowMap.data()))
         throw missing("shadowMap", "ShadowMapper");
-    if (shaded && shadowMode == "deepShadowMap" && !(dsm = deepShadowMap.data()))
+    if (shaded && shadowMode == "deepShadowMap" && !(in.deepShadowMap = deepShadowMap.data()))
         throw missing("deepShadowMap", "DeepShadowMapper");
-    if (shaded && shadowMode == "shadowVolume" && !(svol = shadowVolume.data()))
+    if (shaded && shadowMode == "shadowVolume" && !(in.shadowVolume = shadowVolume.data()))
         throw missing("shadowVolume", "ShadowVolume");
     // A map made for another light shadows the wrong places: refuse it.
     auto checkLight = [&](const Light& made, const char* producer) {
@@ -183,65 +192,96 @@ void Raycaster::process(ProcessContext& ctx) {
                     lightToString(light.get()) + "' (link the " + producer +
                     "'s light with the raycaster's)");
     };
-    if (smap) checkLight(smap->light, "ShadowMapper");
-    if (dsm) checkLight(dsm->light, "DeepShadowMapper");
-    if (svol) checkLight(svol->light, "ShadowVolume");
-    glm::ivec2 size = entryRT->size();
-    if (!target_) target_ = std::make_shared<RenderTarget>(size);
-    else target_->resize(size);
+    if (in.shadowMap) checkLight(in.shadowMap->light, "ShadowMapper");
+    if (in.deepShadowMap) checkLight(in.deepShadowMap->light, "DeepShadowMapper");
+    if (in.shadowVolume) checkLight(in.shadowVolume->light, "ShadowVolume");
+    in.size = in.entry->size();
+    return in;
+}
 
+std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const {
     auto defines = shaderDefines();
     // The deep shadow map's lookup filter comes with its data, not with a property of ours.
-    if (dsm) defines["DEEP_SHADOW_BILINEAR"] = dsm->bilinear ? "1" : "0";
-    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", defines});
-    ViewFrame frame = viewFrame(camera.get(), *vol, size);
-    glm::vec3 dims(vol->dims());
-    program->setUniform("volumeDims", dims);
-    program->setUniform("samplingRate", samplingRate.get());
-    program->setUniform("ertThreshold", ertThreshold.get());
-    program->setUniform("background", background.get());
-    program->setUniform("textureToClip", frame.textureToClip());
-    program->setUniform("volumeToTF", volumeTextureToTF(*vol));
-    if (shaded) {
-        setGradientUniforms(*program, frame, vol->dims());
-        setShadingUniforms(*program, light.get(),
-                           {ka.get(), kd.get(), ks.get(), shininess.get()}, camera.get());
-        program->setUniform("tfTexelSize", 1.0f / float(TransferFunction::kTableSize));
-        if (shadowMode != "none")
-            setShadowRayUniforms(*program, light.get(), frame.textureToWorld,
-                                 {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});
-        if (smap) {
-            setLightFrameUniforms(*program, smap->frame);
-            program->setUniform("shadowFilterRadius", smap->filterRadius);
-        }
-        if (dsm) {
-            setLightFrameUniforms(*program, dsm->frame);
-            program->setUniform("deepShadowLayers", dsm->layers);
-        }
-        if (svol) {
-            // Trilinear lookups blend the cells within one cell of the point: where a cell is
-            // longer than the bias, that reaches into the material the sample sits on, which
-            // then shadows its own surface. The lookup moves on until it is a cell away.
-            glm::vec3 cell = glm::vec3(vol->dims()) / glm::vec3(svol->dims);
-            float cellVoxels = std::max({cell.x, cell.y, cell.z});
-            program->setUniform("shadowVolumeOffset", std::max(0.0f, cellVoxels - shadowBias.get()));
-        }
-    }
+    if (in.deepShadowMap) defines["DEEP_SHADOW_BILINEAR"] = in.deepShadowMap->bilinear ? "1" : "0";
+    return defines;
+}
 
-    entryRT->color().bind(0);
-    exitRT->color().bind(1);
-    vol->texture().bind(2);
-    tfData->texture().bind(3);
-    if (grads) grads->texture->bind(4);
-    if (smap) smap->depth->bind(5);
-    if (dsm) dsm->points->bind(5);
-    if (svol) svol->transmittance->bind(5);
-    if (countSamples.get()) {
-        if (!sampleCounter_) sampleCounter_ = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
-        const std::uint32_t zero[2] = {0, 0};
-        sampleCounter_->setData(sizeof zero, zero, GL_DYNAMIC_READ);
-        sampleCounter_->bindBase(0);
+void Raycaster::setUniforms(Program& program, const Inputs& in) const {
+    const Volume& vol = *in.volume;
+    ViewFrame frame = viewFrame(camera.get(), vol, in.size);
+    glm::vec3 dims(vol.dims());
+    program.setUniform("volumeDims", dims);
+    program.setUniform("samplingRate", samplingRate.get());
+    program.setUniform("ertThreshold", ertThreshold.get());
+    program.setUniform("background", background.get());
+    program.setUniform("textureToClip", frame.textureToClip());
+    program.setUniform("volumeToTF", volumeTextureToTF(vol));
+    if (needsGradients()) {
+        setGradientUniforms(program, frame, vol.dims());
+        program.setUniform("tfTexelSize", 1.0f / float(TransferFunction::kTableSize));
     }
+    if (shading.get() == "none") return;
+    setShadingUniforms(program, light.get(), {ka.get(), kd.get(), ks.get(), shininess.get()},
+                       camera.get());
+    if (shadows.get() != "none")
+        setShadowRayUniforms(program, light.get(), frame.textureToWorld,
+                             {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});
+    if (in.shadowMap) {
+        setLightFrameUniforms(program, in.shadowMap->frame);
+        program.setUniform("shadowFilterRadius", in.shadowMap->filterRadius);
+    }
+    if (in.deepShadowMap) {
+        setLightFrameUniforms(program, in.deepShadowMap->frame);
+        program.setUniform("deepShadowLayers", in.deepShadowMap->layers);
+    }
+    if (in.shadowVolume) {
+        // Trilinear lookups blend the cells within one cell of the point: where a cell is
+        // longer than the bias, that reaches into the material the sample sits on, which
+        // then shadows its own surface. The lookup moves on until it is a cell away.
+        glm::vec3 cell = glm::vec3(vol.dims()) / glm::vec3(in.shadowVolume->dims);
+        float cellVoxels = std::max({cell.x, cell.y, cell.z});
+        program.setUniform("shadowVolumeOffset", std::max(0.0f, cellVoxels - shadowBias.get()));
+    }
+    if (in.colorBleeding) bindColorBleeding(program, *in.colorBleeding);
+}
+
+void Raycaster::bindInputs(const Inputs& in) const {
+    in.entry->color().bind(0);
+    in.exit->color().bind(1);
+    in.volume->texture().bind(2);
+    in.tf->texture().bind(3);
+    if (in.gradients) in.gradients->texture->bind(4);
+    if (in.shadowMap) in.shadowMap->depth->bind(5);
+    if (in.deepShadowMap) in.deepShadowMap->points->bind(5);
+    if (in.shadowVolume) in.shadowVolume->transmittance->bind(5);
+}
+
+void Raycaster::resetSampleCounter() {
+    if (!countSamples.get()) return;
+    if (!sampleCounter_) sampleCounter_ = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
+    const std::uint32_t zero[2] = {0, 0};
+    sampleCounter_->setData(sizeof zero, zero, GL_DYNAMIC_READ);
+    sampleCounter_->bindBase(0);
+}
+
+void Raycaster::readSampleCounter(ProcessContext& ctx) const {
+    if (!countSamples.get() || !sampleCounter_) return;
+    // A 64-bit count in two 32-bit words: low word, carries into the high word.
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::uint32_t words[2] = {0, 0};
+    glGetNamedBufferSubData(sampleCounter_->id(), 0, sizeof words, words);
+    ctx.stats["samples"] = double(words[0]) + double(words[1]) * 4294967296.0;
+}
+
+void Raycaster::process(ProcessContext& ctx) {
+    Inputs in = gatherInputs();
+    if (!target_) target_ = std::make_shared<RenderTarget>(in.size);
+    else target_->resize(in.size);
+
+    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", definesFor(in)});
+    setUniforms(*program, in);
+    bindInputs(in);
+    resetSampleCounter();
 
     target_->activate();
     glDisable(GL_BLEND);
@@ -256,13 +296,7 @@ void Raycaster::process(ProcessContext& ctx) {
     glDisable(GL_DEPTH_TEST);
     VertexArray::unbind();
     RenderTarget::deactivate();
-    if (countSamples.get()) {
-        // A 64-bit count in two 32-bit words: low word, carries into the high word.
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        std::uint32_t words[2] = {0, 0};
-        glGetNamedBufferSubData(sampleCounter_->id(), 0, sizeof words, words);
-        ctx.stats["samples"] = double(words[0]) + double(words[1]) * 4294967296.0;
-    }
+    readSampleCounter(ctx);
     image.setData(target_);
 }
 

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "core/colorbleedingdata.h"
 #include "core/datatypes.h"
 #include "core/gl/glbuffer.h"
 #include "core/gradientvolume.h"
@@ -28,7 +29,9 @@ namespace lucent {
 ///                 stops early, exact but slower).
 ///   background    straight RGBA color behind the volume.
 ///   camera        the view; link it with EntryExitPoints' camera (depth, view vector).
-///   shading       none | phong (Blinn-Phong). none compiles out gradients and lighting.
+///   shading       none | phong (Blinn-Phong) | colorBleeding (environment color and local
+///                 occlusion from the colorBleeding inport, docs/colorbleeding.md). none
+///                 compiles out gradients and lighting.
 ///   ambient, diffuse, specular  switch each term; off compiles it out.
 ///   ka, kd, ks    ambient, diffuse, specular reflectance (0..1); the transfer function color
 ///                 is the ambient and diffuse material color, specular is white. ks = 0
@@ -62,7 +65,7 @@ public:
     bool usesInport(const InportBase& in) const override;
 
     /// The feature defines the current properties compile into the shader.
-    std::map<std::string, std::string> shaderDefines() const;
+    virtual std::map<std::string, std::string> shaderDefines() const;
 
     Inport<Volume> volume{"volume", "the volume to render"};
     Inport<RenderTarget> entry{"entry", "entry points"};
@@ -74,6 +77,8 @@ public:
                                         "deep shadow map (shadows = deepShadowMap)", true};
     Inport<ShadowVolume> shadowVolume{"shadowVolume", "shadow volume (shadows = shadowVolume)",
                                       true};
+    Inport<ColorBleedingData> colorBleeding{
+        "colorBleeding", "environment color and occlusion (shading = colorBleeding)", true};
     Outport<RenderTarget> image{"image", "rendered image"};
 
     FloatProperty samplingRate;
@@ -97,7 +102,36 @@ public:
     FloatProperty shadowBias;
     BoolProperty countSamples;
 
-private:
+protected:
+    /// Whether the shader takes gradients: for shading, and (RayTracer) for hit normals.
+    virtual bool needsGradients() const { return shading.get() != "none"; }
+
+    /// The input data of one frame, checked: what every pass of a frame binds.
+    struct Inputs {
+        std::shared_ptr<const Volume> volume;
+        std::shared_ptr<const RenderTarget> entry, exit;
+        std::shared_ptr<const TransferFunction> tf;
+        std::shared_ptr<const GradientVolume> gradients;
+        std::shared_ptr<const ShadowMap> shadowMap;
+        std::shared_ptr<const DeepShadowMap> deepShadowMap;
+        std::shared_ptr<const ShadowVolume> shadowVolume;
+        std::shared_ptr<const ColorBleedingData> colorBleeding;
+        glm::ivec2 size{0};
+    };
+    /// Reads the inports and throws Error for missing or mismatched data.
+    Inputs gatherInputs() const;
+    /// shaderDefines() plus what comes with the data (the deep shadow map's filter).
+    std::map<std::string, std::string> definesFor(const Inputs& in) const;
+    /// Sets every uniform the properties and the data give, for the image size in.size.
+    void setUniforms(Program& program, const Inputs& in) const;
+    /// Binds the entry and exit points to units 0 and 1 and the volume, transfer function,
+    /// gradients, shadow and color-bleeding data to theirs.
+    void bindInputs(const Inputs& in) const;
+    /// Zeroes the sample counter (when countSamples) before the first pass of a frame, and
+    /// reads it into ctx.stats["samples"] after the last.
+    void resetSampleCounter();
+    void readSampleCounter(ProcessContext& ctx) const;
+
     std::unique_ptr<Buffer> sampleCounter_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;

@@ -80,6 +80,7 @@ ReferenceRaycaster::ReferenceRaycaster()
     addPort(shadowMap);
     addPort(deepShadowMap);
     addPort(shadowVolume);
+    addPort(colorBleeding);
     addPort(image);
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &referenceRate, &referenceGradient, &ertThreshold, &background, &camera, &shading,
@@ -87,6 +88,7 @@ ReferenceRaycaster::ReferenceRaycaster()
              &gradientSource, &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias,
              &referenceShadowRate, &countSamples, &threads, &cache})
         addProperty(*p);
+    for (Property* p : rt.all()) addProperty(*p);
     samplingRate.setQualityKnob();
     ertThreshold.setQualityKnob();
     gradient.setQualityKnob();
@@ -126,6 +128,15 @@ void ReferenceRaycaster::process(ProcessContext& ctx) {
     scene.shadows.threshold = shadowThreshold.get();
     scene.shadows.bias = shadowBias.get();
     scene.shadows.rate = referenceShadowRate.get();
+    scene.rayTracing.depth = rt.depth.get();
+    scene.rayTracing.iso = rt.hit.get() == "iso";
+    scene.rayTracing.hitValue = scene.rayTracing.iso ? rt.isoValue.get() : rt.hitThreshold.get();
+    scene.rayTracing.reflectivity = rt.effectiveReflectivity();
+    scene.rayTracing.transmissivity = rt.effectiveTransmissivity();
+    scene.rayTracing.indexOutside = rt.indexOutside.get();
+    scene.rayTracing.indexInside = rt.indexInside.get();
+    scene.rayTracing.environmentGradient = rt.environment.get() == "gradient";
+    scene.rayTracing.sky = glm::dvec4(rt.skyColor.get());
     scene.threads = threads.get() > 0 ? threads.get() : defaultReferenceThreads();
 
     Image img;

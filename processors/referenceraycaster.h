@@ -2,11 +2,13 @@
 #include <memory>
 #include <string>
 
+#include "core/colorbleedingdata.h"
 #include "core/datatypes.h"
 #include "core/gradientvolume.h"
 #include "core/processor.h"
 #include "core/properties.h"
 #include "core/shadowdata.h"
+#include "processors/raytracingproperties.h"
 
 namespace lucent {
 
@@ -36,6 +38,9 @@ namespace lucent {
 ///   shadowThreshold, shadowBias  as the Raycaster's; shadowSamplingRate is ignored.
 ///   referenceShadowRate  samples per voxel length of the reference's shadow rays (1..1024,
 ///                 default 16).
+///   depth, hit, hitThreshold, isoValue, reflectivity, transmissivity, indexOutside,
+///   indexInside, environment, skyColor  the RayTracer's (docs/raytracing.md), traced in
+///                 double with converged hits; depth 0 (the default) is the Raycaster's model.
 ///   threads       worker threads (0..64, 0 = all cores); the image does not depend on it.
 ///   cache         read and write the on-disk reference cache (default true).
 class ReferenceRaycaster : public Processor {
@@ -55,6 +60,7 @@ public:
     Inport<ShadowMap> shadowMap{"shadowMap", "shadow map (unused: shadows are exact)", true};
     Inport<DeepShadowMap> deepShadowMap{"deepShadowMap", "deep shadow map (unused)", true};
     Inport<ShadowVolume> shadowVolume{"shadowVolume", "shadow volume (unused)", true};
+    Inport<ColorBleedingData> colorBleeding{"colorBleeding", "color bleeding (unused)", true};
     Outport<RenderTarget> image{"image", "reference image"};
 
     FloatProperty samplingRate;
@@ -82,6 +88,8 @@ public:
     BoolProperty countSamples;
     IntProperty threads;
     BoolProperty cache;
+    /// The RayTracer's properties, depth 0 by default (the plain Raycaster's image).
+    RayTracingProperties rt{0};
 
     /// Whether the last process() read its image from the cache.
     bool lastCacheHit() const { return lastCacheHit_; }

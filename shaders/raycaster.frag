@@ -6,6 +6,15 @@
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
 //   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
 //   SHADOW_MODE          SHADOW_NONE .. SHADOW_VOLUME (lib/shadows.glsl), with SHADING only
+//   COLOR_BLEEDING       1: shade with lib/colorbleeding.glsl (environment color, occlusion)
+//   RAY_TRACING          1: the RayTracer's passes (docs/raytracing.md), with
+//     RAY_INPUT          0: rays from the entry/exit points; 1: from the ray textures at units
+//                        0 and 1 (origin + weight, direction + inside flag), to the box exit
+//     RAY_SPAWN          1: find the first hit, write the secondary rays (outputs 1-4) and
+//                        composite only the through part (1 - r - t) after it
+//     SPAWN_REFLECT, SPAWN_REFRACT  which secondary rays exist
+//     HIT_ISO            1: a hit where s crosses isoValue; 0: where TF alpha crosses it
+//     ENVIRONMENT_GRADIENT  1: rays leaving the volume see a sky gradient
 //   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
 //   SHADE_FUNCTION       extension point for plugins: a function with shadeBlinnPhong's
 //                        signature (color, world gradient, |g| in voxels, world position,
@@ -28,6 +37,27 @@ layout(binding = 3) uniform sampler1D transferFunction;
 #ifndef GRADIENT_FROM_ALPHA
 #define GRADIENT_FROM_ALPHA 0
 #endif
+#ifndef RAY_TRACING
+#define RAY_TRACING 0
+#endif
+#ifndef RAY_INPUT
+#define RAY_INPUT 0
+#endif
+#ifndef RAY_SPAWN
+#define RAY_SPAWN 0
+#endif
+#ifndef SPAWN_REFLECT
+#define SPAWN_REFLECT 0
+#endif
+#ifndef SPAWN_REFRACT
+#define SPAWN_REFRACT 0
+#endif
+#ifndef HIT_ISO
+#define HIT_ISO 0
+#endif
+#ifndef ENVIRONMENT_GRADIENT
+#define ENVIRONMENT_GRADIENT 0
+#endif
 
 uniform vec3 volumeDims;       // voxels per axis
 uniform float samplingRate;    // samples per voxel length
@@ -35,7 +65,7 @@ uniform float ertThreshold;    // early ray termination when accumulated alpha r
 uniform vec4 background;       // straight (not premultiplied) color
 uniform mat4 textureToClip;    // for the depth of the first contributing sample
 
-#if SHADING
+#if SHADING || RAY_SPAWN
 #if GRADIENT_PRECOMPUTED
 layout(binding = 4) uniform sampler3D gradientVolume;
 uniform float tfTexelSize;  // 1 / lookup-table resolution
@@ -45,13 +75,66 @@ uniform float tfTexelSize;  // 1 / lookup-table resolution
 #endif
 #include "lib/gradients.glsl"
 #endif
-#include "lib/shading.glsl"
+uniform mat3 gradientToWorld;  // M^-T diag(dims): voxel-unit gradient to world space
 uniform mat4 textureToWorld;
+#endif
+#if RAY_TRACING
+// The way back along the ray being traced: every shaded sample's view vector.
+vec3 rayViewVector;
+#define SHADE_VIEW_VECTOR rayViewVector
+#endif
+#if SHADING
+#include "lib/shading.glsl"
 #include "lib/shadows.glsl"
+#ifndef COLOR_BLEEDING
+#define COLOR_BLEEDING 0
+#endif
+#if COLOR_BLEEDING
+#include "lib/colorbleeding.glsl"
+#endif
 #ifndef SHADE_FUNCTION
 #define SHADE_FUNCTION shadeBlinnPhong
 #endif
-uniform mat3 gradientToWorld;  // M^-T diag(dims): voxel-unit gradient to world space
+#endif
+
+#if RAY_TRACING
+uniform mat3 directionToWorld;    // linear part of textureToWorld
+uniform mat3 directionToTexture;  // its inverse
+uniform mat4 clipToTexture;       // inverse of textureToClip
+uniform vec4 skyColor;            // ENVIRONMENT_GRADIENT: straight color straight up
+uniform float hitValue;           // isoValue (HIT_ISO) or hitThreshold
+uniform float reflectivity;       // r and t, r + t <= 1
+uniform float transmissivity;
+uniform float indexOutside;       // refraction index where the hit criterion is false
+uniform float indexInside;        // and where it is true
+const int HIT_REFINE_STEPS = 10;  // bisections of the hit: 2^-10 of a step
+#if RAY_SPAWN
+layout(location = 1) out vec4 reflectOrigin;   // xyz texture position, w weight
+layout(location = 2) out vec4 reflectDirection; // xyz texture direction, w inside (0 or 1)
+layout(location = 3) out vec4 refractOrigin;
+layout(location = 4) out vec4 refractDirection;
+#endif
+
+// What a ray leaving the volume in texture direction d sees (straight color).
+vec4 environment(vec3 d) {
+#if ENVIRONMENT_GRADIENT
+    vec3 w = directionToWorld * d;
+    float up = length(w) > 0.0 ? 0.5 + 0.5 * normalize(w).y : 0.5;
+    return mix(background, skyColor, clamp(up, 0.0, 1.0));
+#else
+    return background;
+#endif
+}
+
+#if RAY_SPAWN
+bool acrossSurface(float intensity) {
+#if HIT_ISO
+    return intensity >= hitValue;
+#else
+    return classify(transferFunction, intensity).a >= hitValue;
+#endif
+}
+#endif
 #endif
 
 in vec2 uv;
@@ -67,8 +150,9 @@ void countSamples(uint n) {
 }
 #endif
 
-#if SHADING
-vec3 shade(vec3 c, vec3 p, float intensity) {
+#if SHADING || RAY_SPAWN
+// The gradient at p in voxel units (precomputed, or estimated by GRADIENT_METHOD).
+vec3 gradientAt(vec3 p, float intensity) {
 #if GRADIENT_PRECOMPUTED
     vec3 g = texture(gradientVolume, p).xyz;
 #if GRADIENT_FROM_ALPHA
@@ -77,9 +161,16 @@ vec3 shade(vec3 c, vec3 p, float intensity) {
                 classify(transferFunction, intensity - tfTexelSize).a) / (2.0 * tfTexelSize);
     g *= da;
 #endif
+    return g;
 #else
-    vec3 g = computeGradient(p);
+    return computeGradient(p);
 #endif
+}
+#endif
+
+#if SHADING
+vec3 shade(vec3 c, vec3 p, float intensity) {
+    vec3 g = gradientAt(p, intensity);
     vec3 x = (textureToWorld * vec4(p, 1.0)).xyz;
 #if SHADOW_MODE != SHADOW_NONE
     // Shadowed samples keep their ambient term: skip the visibility where no light arrives
@@ -88,36 +179,164 @@ vec3 shade(vec3 c, vec3 p, float intensity) {
 #else
     float visibility = 1.0;
 #endif
+#if COLOR_BLEEDING
+    return shadeColorBleeding(c, gradientToWorld * g, length(g), x, visibility, p);
+#else
     return SHADE_FUNCTION(c, gradientToWorld * g, length(g), x, visibility);
+#endif
+}
+#endif
+
+#if RAY_SPAWN
+// Writes the secondary rays of a hit between the ray parameters a (still on the ray's own
+// side) and b (across): the reflected ray from a, the refracted one from b, or from a when
+// the refraction is total. A zero gradient has no surface: no secondary rays, and the
+// through part keeps the whole weight (returns false).
+bool spawnSecondary(vec3 start, vec3 dir, float a, float b, float weight, bool inside) {
+    vec3 pa = start + dir * a, pb = start + dir * b;
+    vec3 g = gradientAt(pb, sampleIntensity(volume, pb));
+    vec3 gw = gradientToWorld * g;
+    vec3 D = directionToWorld * dir;
+    if (length(g) < ZERO_GRADIENT || length(gw) < 1e-20 || length(D) < 1e-20) return false;
+    D = normalize(D);
+    vec3 N = normalize(gw);
+    if (dot(N, D) > 0.0) N = -N;  // against the ray
+    float cosi = clamp(-dot(D, N), 0.0, 1.0);
+    vec3 R = D + 2.0 * cosi * N;   // R = 2 N (N.L) - L with L = -D
+    float flag = inside ? 1.0 : 0.0;
+#if SPAWN_REFLECT
+    reflectOrigin = vec4(pa, weight * reflectivity);
+    reflectDirection = vec4(directionToTexture * R, flag);
+#endif
+#if SPAWN_REFRACT
+    float eta = inside ? indexInside / indexOutside : indexOutside / indexInside;
+    float k = 1.0 - eta * eta * (1.0 - cosi * cosi);
+    if (k < 0.0) {  // total internal reflection: the reflected ray, on this side
+        refractOrigin = vec4(pa, weight * transmissivity);
+        refractDirection = vec4(directionToTexture * R, flag);
+    } else {
+        vec3 T = eta * D + (eta * cosi - sqrt(max(k, 0.0))) * N;
+        refractOrigin = vec4(pb, weight * transmissivity);
+        refractDirection = vec4(directionToTexture * T, 1.0 - flag);
+    }
+#endif
+    return true;
+}
+#endif
+
+#if RAY_INPUT
+// The ray parameter at which origin + s d leaves [0,1]^3 (origin inside).
+float boxExit(vec3 o, vec3 d) {
+    float s = 1e30;
+    for (int k = 0; k < 3; ++k) {
+        if (d[k] > 1e-12) s = min(s, (1.0 - o[k]) / d[k]);
+        else if (d[k] < -1e-12) s = min(s, -o[k] / d[k]);
+    }
+    return s >= 1e30 ? 0.0 : max(s, 0.0);
 }
 #endif
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
-    vec4 entry = texelFetch(entryPoints, px, 0);
-    vec4 exit = texelFetch(exitPoints, px, 0);
     gl_FragDepth = 1.0;
-    if (entry.a == 0.0 || exit.a == 0.0) {
-        fragColor = overBackground(vec4(0.0), background);
+#if RAY_SPAWN
+    reflectOrigin = vec4(0.0);
+    reflectDirection = vec4(0.0);
+    refractOrigin = vec4(0.0);
+    refractDirection = vec4(0.0);
+#endif
+#if RAY_INPUT
+    vec4 origin = texelFetch(entryPoints, px, 0);
+    vec4 direction = texelFetch(exitPoints, px, 0);
+    float weight = origin.w;
+    bool inside = direction.w > 0.5;
+    if (!(weight > 0.0)) {  // no ray here: add nothing
+        fragColor = vec4(0.0);
         return;
     }
+    vec3 start = clamp(origin.xyz, 0.0, 1.0);
+    vec3 dir = direction.xyz * boxExit(start, direction.xyz);
+    rayViewVector = -normalize(directionToWorld * direction.xyz);
+    float lengthVoxels = length(dir * volumeDims);
+    if (!(lengthVoxels > 1e-6)) {  // leaves the volume where it starts
+        fragColor = weight * overBackground(vec4(0.0), environment(direction.xyz));
+        return;
+    }
+#else
+    vec4 entry = texelFetch(entryPoints, px, 0);
+    vec4 exit = texelFetch(exitPoints, px, 0);
+#if RAY_TRACING
+    const float weight = 1.0;
+    const bool inside = false;
+    // The pixel's ray through the near and far planes (entry and exit points are only there
+    // where the ray meets the box).
+    vec2 ndc = (vec2(px) + 0.5) / vec2(textureSize(entryPoints, 0)) * 2.0 - 1.0;
+    vec4 near = clipToTexture * vec4(ndc, -1.0, 1.0), far = clipToTexture * vec4(ndc, 1.0, 1.0);
+    vec4 env = environment(far.xyz / far.w - near.xyz / near.w);
+#else
+    vec4 env = background;
+#endif
+    if (entry.a == 0.0 || exit.a == 0.0) {
+        fragColor = overBackground(vec4(0.0), env);
+        return;
+    }
+    vec3 start = entry.xyz;
     vec3 dir = exit.xyz - entry.xyz;
     float lengthVoxels = length(dir * volumeDims);
+#if RAY_TRACING
+    rayViewVector = -normalize(directionToWorld * dir);
+#endif
+#endif
+#if RAY_INPUT
+    vec4 env = environment(dir);
+#endif
     int n = int(clamp(ceil(lengthVoxels * samplingRate), 1.0, float(MAX_SAMPLES)));
     float stepVoxels = lengthVoxels / float(n);
 
     vec4 acc = vec4(0.0);
     bool hit = false;
     int taken = n;
+#if RAY_SPAWN
+    bool spawned = false;
+    vec4 front = vec4(0.0);     // the composite before the hit
+    float through = 1.0;        // the weight of what lies behind the hit
+    float previous = 0.0;       // ray parameter of the last sample on the ray's own side
+#endif
     for (int i = 0; i < n; ++i) {
         // Midpoint rule: sample i sits at the centre of its segment.
-        vec3 p = entry.xyz + dir * ((float(i) + 0.5) / float(n));
+        float s = (float(i) + 0.5) / float(n);
+        vec3 p = start + dir * s;
         float intensity = sampleIntensity(volume, p);
+#if RAY_SPAWN
+        if (!spawned) {
+            if (acrossSurface(intensity) != inside) {
+                // Bisect between the last sample on our side and this one.
+                float a = previous, b = s;
+                for (int k = 0; k < HIT_REFINE_STEPS; ++k) {
+                    float m = 0.5 * (a + b);
+                    if (acrossSurface(sampleIntensity(volume, start + dir * m)) != inside) b = m;
+                    else a = m;
+                }
+                spawned = true;
+                front = acc;
+                if (spawnSecondary(start, dir, a, b, weight * (1.0 - acc.a), inside))
+                    through = max(1.0 - reflectivity - transmissivity, 0.0);
+                if (through == 0.0) {
+                    taken = i;
+                    break;  // nothing behind the hit is seen along this ray
+                }
+            } else {
+                previous = s;
+            }
+        }
+#endif
         vec4 c = classify(transferFunction, intensity);
         if (c.a > 0.0) {
             if (!hit) {
+#if !RAY_INPUT
                 vec4 clip = textureToClip * vec4(p, 1.0);
                 gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
+#endif
                 hit = true;
             }
 #if SHADING
@@ -133,5 +352,15 @@ void main() {
 #ifdef COUNT_SAMPLES
     countSamples(uint(taken));
 #endif
-    fragColor = overBackground(acc, background);
+    vec4 result = overBackground(acc, env);
+#if RAY_SPAWN
+    // C = C_front + (1 - A_front) (through C_behind + r C_reflected + t C_refracted); the
+    // secondary rays bring their part in their own passes.
+    if (spawned) result = front + through * (result - front);
+#endif
+#if RAY_TRACING
+    fragColor = weight * result;
+#else
+    fragColor = result;
+#endif
 }

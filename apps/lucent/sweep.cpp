@@ -334,7 +334,7 @@ std::unique_ptr<Network> makeReferenceNetwork(const Network& src, const Processo
     ref->setImageSize(src.imageSize());
     std::set<std::string> replaced;
     for (auto& p : src.processors()) {
-        bool swap = p->info().type == "Raycaster";
+        bool swap = p->info().type == "Raycaster" || p->info().type == "RayTracer";
         auto created = registry.create(swap ? "ReferenceRaycaster" : p->info().type);
         Processor& q = ref->addProcessor(std::move(created), p->name());
         if (swap) replaced.insert(p->name());
@@ -549,7 +549,10 @@ int sweepCommand(Args& args) {
             throw Error("the CPU reference needs the ReferenceRaycaster processor, which this "
                         "build does not register (or give --reference NETWORK.xml)");
         bool hasRaycaster = std::any_of(base->processors().begin(), base->processors().end(),
-                                        [](auto& p) { return p->info().type == "Raycaster"; });
+                                        [](auto& p) {
+                                            return p->info().type == "Raycaster" ||
+                                                   p->info().type == "RayTracer";
+                                        });
         if (!hasRaycaster)
             throw Error("the CPU reference replaces Raycaster processors, and " +
                         networkPath.string() + " has none (give --reference NETWORK.xml)");

@@ -105,6 +105,18 @@ double cornellValue(const glm::dvec3& p) {
     return 0.0;
 }
 
+// The Cornell box for refraction: air 0.6 between walls below it (left 0.1, right 0.25,
+// floor, ceiling and back 0.4) and a glass sphere above it (1.0), so that the trilinear ramp
+// around the sphere runs from air to glass only, and no wall value lies on it: an iso
+// surface between 0.6 and 1 (the ray tracer's hit) is the sphere and nothing else.
+double glassCornellValue(const glm::dvec3& p) {
+    if (glm::length(p - kCornellSphereCentre) <= kCornellSphereRadius) return 1.0;
+    if (p.x < kWall) return 0.1;
+    if (p.x > 1.0 - kWall) return 0.25;
+    if (p.y < kWall || p.y > 1.0 - kWall || p.z < kWall) return 0.4;
+    return 0.6;
+}
+
 struct Shape {
     const char* name;
     double (*value)(const glm::dvec3&);
@@ -117,6 +129,7 @@ const Shape kShapes[] = {
     {"marschner-lobb", mlValue, mlGradient},
     {"cube-in-cube", cubeInCubeValue, nullptr},
     {"cornell", cornellValue, nullptr},
+    {"glass-cornell", glassCornellValue, nullptr},
 };
 
 const Shape& findShape(const std::string& name) {

@@ -32,7 +32,7 @@ std::shared_ptr<Volume> readVolume(const std::string& path, const VolumeReadOpti
 std::vector<std::string> volumeFileExtensions();
 
 /// Procedural volumes, sampled from analytic functions at voxel centres.
-/// Shapes: "sphere", "torus", "marschner-lobb", "cube-in-cube", "cornell".
+/// Shapes: "sphere", "torus", "marschner-lobb", "cube-in-cube", "cornell", "glass-cornell".
 std::shared_ptr<Volume> generateVolume(const std::string& shape, glm::ivec3 dims,
                                        VoxelType type = VoxelType::UInt8);
 std::vector<std::string> proceduralShapes();

@@ -109,6 +109,17 @@ std::string referenceCacheKey(const ReferenceScene& s) {
             line("shadowRate", formatDouble(s.shadows.rate));
         }
     }
+    const ReferenceRayTracing& rt = s.rayTracing;
+    if (rt.depth > 0) {
+        line("rayTracing.depth", std::to_string(rt.depth));
+        line("rayTracing.hit", (rt.iso ? "iso " : "opacity ") + formatDouble(rt.hitValue));
+        line("rayTracing.rt", formatDouble(rt.reflectivity) + " " + formatDouble(rt.transmissivity));
+        line("rayTracing.indices", formatDouble(rt.indexOutside) + " " + formatDouble(rt.indexInside));
+        if (rt.environmentGradient) line("rayTracing.sky", formatDVec(rt.sky));
+        line("rayTracing.gradient",
+             std::string(s.gradientSource == ReferenceGradientSource::Alpha ? "alpha " : "data ") +
+                 (s.gradientMode == ReferenceGradientMode::Central ? "central" : "analytic"));
+    }
     return k;
 }
 

@@ -60,10 +60,11 @@ glm::dvec3 viewVector(const ReferenceView& view, const glm::dvec3& x) {
     return len >= kReferenceTinyLength ? d / len : -view.viewDirection;
 }
 
-/// c_shaded of the sample at texture position t with TF color c (shading-model.md).
-glm::dvec3 shadeSample(const PreparedScene& p, const glm::dvec3& t, const glm::dvec3& c) {
+/// c_shaded of the sample at texture position t with TF color c (shading-model.md), seen
+/// along view vector v (toward the viewer).
+glm::dvec3 shadeSample(const PreparedScene& p, const glm::dvec3& t, const glm::dvec3& c,
+                       const glm::dvec3& v) {
     glm::dvec3 x = glm::dvec3(p.view.textureToWorld * glm::dvec4(t, 1.0));
-    glm::dvec3 v = viewVector(p.view, x);
     glm::dvec3 g = referenceGradient(p.field, p.scene.tf, p.scene.gradientSource, t,
                                      p.scene.gradientMode);
     glm::dvec3 n;
@@ -74,23 +75,93 @@ glm::dvec3 shadeSample(const PreparedScene& p, const glm::dvec3& t, const glm::d
     return referenceBlinnPhong(p.phong, c, hasNormal ? &n : nullptr, x, v, visibility);
 }
 
-glm::dvec4 integratePixel(const PreparedScene& p, int x, int y) {
+/// Whether the sample with TF coordinate sv lies across the ray tracer's surface.
+bool acrossSurface(const PreparedScene& p, double sv) {
+    const ReferenceRayTracing& rt = p.scene.rayTracing;
+    return rt.iso ? sv >= rt.hitValue : referenceClassify(p.scene.tf, sv).a >= rt.hitValue;
+}
+
+/// Bisections of a hit: far below any sample spacing.
+constexpr int kHitRefineSteps = 60;
+
+/// One ray from `start` along `dir` (texture space, start + dir the box exit), composited
+/// with the background or environment; at the first hit of a generation below the depth it
+/// spawns the reflected and refracted rays (docs/raytracing.md):
+///   C = C_front + (1 - A_front) ((1 - r - t) C_behind + r C_reflected + t C_refracted).
+/// primary: the camera's view vector for shading (as the Raycaster), else -dir.
+glm::dvec4 traceRay(const PreparedScene& p, const glm::dvec3& start, const glm::dvec3& dir,
+                    bool inside, int generation) {
     const ReferenceScene& s = p.scene;
+    const ReferenceRayTracing& rt = s.rayTracing;
+    const bool primary = generation == 0;
+    glm::dvec3 worldDir = glm::dmat3(p.view.textureToWorld) * dir;
+    glm::dvec4 env = rt.depth > 0 ? referenceEnvironment(rt, s.background, worldDir) : s.background;
     glm::dvec3 color(0.0);
     double alpha = 0.0;
-    ReferenceRay ray = referenceRay(p.view, x, y);
-    if (ray.hit) {
-        glm::dvec3 dir = ray.exit - ray.entry;
-        double lengthVoxels = glm::length(dir * p.field.dims());
+    double lengthVoxels = glm::length(dir * p.field.dims());
+    const bool spawn = generation < rt.depth;
+    bool spawned = false;
+    glm::dvec3 frontColor(0.0);
+    double frontAlpha = 0.0, through = 1.0;
+    glm::dvec4 secondary(0.0);
+    glm::dvec3 backV = glm::length(worldDir) > 0.0 ? -worldDir / glm::length(worldDir)
+                                                   : -p.view.viewDirection;
+    if (primary || lengthVoxels > 1e-6) {
         std::int64_t n = referenceSampleCount(lengthVoxels, s.samplingRate);
         double dt = lengthVoxels / double(n);
+        double previous = 0.0;
         for (std::int64_t i = 0; i < n; ++i) {
-            glm::dvec3 t = ray.entry + dir * ((double(i) + 0.5) / double(n));
-            glm::dvec4 rgba = referenceClassify(s.tf, p.field.tfCoordinate(t));
+            double u = (double(i) + 0.5) / double(n);
+            glm::dvec3 t = start + dir * u;
+            double sv = p.field.tfCoordinate(t);
+            if (spawn && !spawned) {
+                if (acrossSurface(p, sv) != inside) {
+                    double a = previous, b = u;
+                    for (int k = 0; k < kHitRefineSteps; ++k) {
+                        double m = 0.5 * (a + b);
+                        if (acrossSurface(p, p.field.tfCoordinate(start + dir * m)) != inside) b = m;
+                        else a = m;
+                    }
+                    spawned = true;
+                    frontColor = color;
+                    frontAlpha = alpha;
+                    glm::dvec3 pa = start + dir * a, pb = start + dir * b;
+                    glm::dvec3 g = referenceGradient(p.field, s.tf, s.gradientSource, pb, s.gradientMode);
+                    glm::dvec3 gw = p.view.normalMatrix * (g * p.field.dims());
+                    double eta = inside ? rt.indexInside / rt.indexOutside
+                                        : rt.indexOutside / rt.indexInside;
+                    ReferenceBounce bounce;
+                    if (glm::length(g) >= kReferenceZeroGradient) bounce = referenceBounce(worldDir, gw, eta);
+                    if (bounce.surface) {
+                        through = std::max(1.0 - rt.reflectivity - rt.transmissivity, 0.0);
+                        glm::dmat3 toTexture = glm::inverse(glm::dmat3(p.view.textureToWorld));
+                        auto child = [&](const glm::dvec3& o, const glm::dvec3& w, bool side) {
+                            glm::dvec3 d = toTexture * w;
+                            double s0, s1;
+                            glm::dvec3 o2 = glm::clamp(o, glm::dvec3(0.0), glm::dvec3(1.0));
+                            if (!clipToUnitBox(o2, d, s0, s1)) s1 = 0.0;
+                            return traceRay(p, o2, d * std::max(s1, 0.0), side, generation + 1);
+                        };
+                        if (rt.reflectivity > 0.0)
+                            secondary += rt.reflectivity * child(pa, bounce.reflected, inside);
+                        if (rt.transmissivity > 0.0)
+                            secondary += rt.transmissivity *
+                                         (bounce.total ? child(pa, bounce.refracted, inside)
+                                                       : child(pb, bounce.refracted, !inside));
+                    }
+                    if (through == 0.0) break;
+                } else {
+                    previous = u;
+                }
+            }
+            glm::dvec4 rgba = referenceClassify(s.tf, sv);
             double a = correctedOpacity(rgba.a, dt);
             if (a == 0.0) continue;
             glm::dvec3 c(rgba);
-            if (p.shaded) c = shadeSample(p, t, c);
+            if (p.shaded) {
+                glm::dvec3 x = glm::dvec3(p.view.textureToWorld * glm::dvec4(t, 1.0));
+                c = shadeSample(p, t, c, primary ? viewVector(p.view, x) : backV);
+            }
             double w = (1.0 - alpha) * a;
             color += w * c;
             alpha += w;
@@ -99,10 +170,32 @@ glm::dvec4 integratePixel(const PreparedScene& p, int x, int y) {
             if (p.shadowed && 1.0 - alpha < 1e-9) break;
         }
     }
-    double rest = (1.0 - alpha) * s.background.a;
-    color += rest * glm::dvec3(s.background);
-    alpha += rest;
-    return {color, alpha};
+    double rest = (1.0 - alpha) * env.a;
+    glm::dvec4 result(color + rest * glm::dvec3(env), alpha + rest);
+    if (spawned) {
+        glm::dvec4 front(frontColor, frontAlpha);
+        result = front + through * (result - front) + (1.0 - frontAlpha) * secondary;
+    }
+    return result;
+}
+
+glm::dvec4 integratePixel(const PreparedScene& p, int x, int y) {
+    const ReferenceScene& s = p.scene;
+    ReferenceRay ray = referenceRay(p.view, x, y);
+    if (!ray.hit) {
+        glm::dvec4 env = s.background;
+        if (s.rayTracing.depth > 0) {
+            // The environment in the pixel's direction, as the GPU's primary pass.
+            double ndcX = (x + 0.5) / s.size.x * 2.0 - 1.0, ndcY = (y + 0.5) / s.size.y * 2.0 - 1.0;
+            glm::dvec4 a = p.view.clipToTexture * glm::dvec4(ndcX, ndcY, -1.0, 1.0);
+            glm::dvec4 b = p.view.clipToTexture * glm::dvec4(ndcX, ndcY, 1.0, 1.0);
+            glm::dvec3 d = glm::dvec3(b) / b.w - glm::dvec3(a) / a.w;
+            env = referenceEnvironment(s.rayTracing, s.background,
+                                       glm::dmat3(p.view.textureToWorld) * d);
+        }
+        return glm::dvec4(glm::dvec3(env) * env.a, env.a);
+    }
+    return traceRay(p, ray.entry, ray.exit - ray.entry, false, 0);
 }
 
 /// Double to float without NaN or Inf: NaN becomes 0, magnitudes clamp to FLT_MAX.
@@ -153,6 +246,7 @@ void validateReferenceScene(const ReferenceScene& s) {
                          formatDouble(s.shadows.bias));
     if (!std::isfinite(s.shadows.threshold))
         throw ValueError("reference: shadow threshold must be finite");
+    validateReferenceRayTracing(s.rayTracing);
     glm::ivec3 d = s.volume.dims();
     if (d.x < 1 || d.y < 1 || d.z < 1) throw ValueError("reference: the volume is empty");
 }

@@ -12,6 +12,7 @@
 #include "core/image/image.h"
 #include "core/light.h"
 #include "core/reference/referencefield.h"
+#include "core/reference/referenceraytracing.h"
 #include "core/reference/referenceshading.h"
 #include "core/reference/referenceshadows.h"
 
@@ -52,6 +53,8 @@ struct ReferenceScene {
     /// ends once 1 - A < 1e-9, which changes a pixel by less than 1e-9 of its brightest
     /// sample and saves the shadow rays of samples that cannot be seen.
     ReferenceShadows shadows{};
+    /// Mirror reflection and refraction (referenceraytracing.h); depth 0 leaves them out.
+    ReferenceRayTracing rayTracing{};
     /// Worker threads; <= 0 means defaultReferenceThreads(). The image does not depend on it.
     int threads = defaultReferenceThreads();
 };

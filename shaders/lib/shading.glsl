@@ -41,7 +41,11 @@ vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float vis
     color += ka * c * lightAmbient;
 #endif
     if (gradLength < ZERO_GRADIENT) return color;  // no surface: ambient only
+#ifdef SHADE_VIEW_VECTOR
+    vec3 V = SHADE_VIEW_VECTOR;  // the ray tracer's rays: the way back along the ray
+#else
     vec3 V = cameraOrthographic != 0 ? -viewDirection : normalize(eyePosition - x);
+#endif
     vec3 N = -normalize(gradWorld);
     if (dot(N, V) < 0.0) N = -N;  // two-sided: boundaries are lit from either side
     vec3 toLight = lightType == 0 ? lightPosition - x : lightPosition;

@@ -13,6 +13,7 @@
 #include "core/network.h"
 #include "processors/entryexitpoints.h"
 #include "processors/raycaster.h"
+#include "processors/raytracer.h"
 #include "processors/referenceraycaster.h"
 #include "processors/transferfunctionsource.h"
 #include "processors/volumesource.h"
@@ -81,7 +82,8 @@ struct Scene {
     }
 };
 
-/// source -> eep -> raycaster -> gpu, and source -> reference -> cpu, cameras linked.
+/// source -> eep -> raycaster -> gpu, and source -> reference -> cpu, cameras linked. With
+/// rayTracer the GPU side is a RayTracer (rayTracer() gives it).
 struct SideBySide {
     std::unique_ptr<GLContext> gl = GLContext::create(GLBackend::OSMesa);
     ShaderManager shaders;
@@ -94,11 +96,12 @@ struct SideBySide {
     ImageGrab* cpu;
     std::unique_ptr<Evaluator> ev;
 
-    explicit SideBySide(std::unique_ptr<Processor> src) {
+    explicit SideBySide(std::unique_ptr<Processor> src, bool rayTracer = false) {
         Processor& source = net->addProcessor(std::move(src), "source");
         tf = &add<TransferFunctionSource>(*net, "tf");
         eep = &add<EntryExitPoints>(*net, "eep");
-        rc = &add<Raycaster>(*net, "raycaster");
+        if (rayTracer) rc = &add<RayTracer>(*net, "raycaster");
+        else rc = &add<Raycaster>(*net, "raycaster");
         ref = &add<ReferenceRaycaster>(*net, "reference");
         gpu = &add<ImageGrab>(*net, "gpu");
         cpu = &add<ImageGrab>(*net, "cpu");
@@ -115,6 +118,7 @@ struct SideBySide {
         net->link(eep->camera, ref->camera);
         ev = std::make_unique<Evaluator>(*net, gl.get(), &shaders);
     }
+    RayTracer& rayTracer() { return dynamic_cast<RayTracer&>(*rc); }
     ~SideBySide() {
         ev.reset();
         net.reset();

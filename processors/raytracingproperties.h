@@ -1,0 +1,33 @@
+#pragma once
+// The ray-tracing properties of the RayTracer, declared once and shared with the
+// ReferenceRaycaster, so that `lucent sweep` can hand a RayTracer's settings to the CPU
+// reference (docs/raytracing.md).
+#include <vector>
+
+#include "core/properties.h"
+
+namespace lucent {
+
+struct RayTracingProperties {
+    /// defaultDepth: 1 for the RayTracer; 0 for the reference, which then renders as the
+    /// plain Raycaster unless a RayTracer's settings are copied in.
+    explicit RayTracingProperties(int defaultDepth);
+
+    IntProperty depth;             // recursion depth 0..3
+    OptionProperty hit;            // opacity | iso
+    FloatProperty hitThreshold;    // hit = opacity: TF alpha that makes a surface
+    FloatProperty isoValue;        // hit = iso: TF coordinate of the surface
+    FloatProperty reflectivity;    // r
+    FloatProperty transmissivity;  // t
+    FloatProperty indexOutside;    // n where the hit criterion is false
+    FloatProperty indexInside;     // n where it is true
+    OptionProperty environment;    // color | gradient
+    ColorProperty skyColor;
+
+    std::vector<Property*> all();
+    /// r and t as the passes use them: r + t scaled down to 1 when above it.
+    float effectiveReflectivity() const;
+    float effectiveTransmissivity() const;
+};
+
+}  // namespace lucent

@@ -1,0 +1,166 @@
+// The RayTracer against the plain Raycaster and the CPU reference's double-precision ray
+// tracing (docs/raytracing.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/image/metrics.h"
+#include "core/io/volumeio.h"
+#include "testscene.h"
+
+namespace lucent::test {
+namespace {
+
+constexpr const char* kSphereTF =
+    "0 0 0 0 0; 0.3 0 0 0 0; 0.45 0.9 0.5 0.3 0.6; 0.7 0.3 0.5 1 0.8; 1 1 1 1 0.95";
+constexpr const char* kLight =
+    "type=point;position=2 3 3;ambient=0.3 0.3 0.3;diffuse=0.8 0.8 0.8;specular=0.4 0.4 0.4;"
+    "attenuation=1 0 0";
+
+std::unique_ptr<VolumeSource> shape(const char* name, int size) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set(name);
+    src->size.set(size);
+    return src;
+}
+
+void phong(Raycaster& rc) {
+    rc.shading.set("phong");
+    rc.ks.set(0.4f);
+    rc.light.fromString(kLight);
+    rc.background.fromString("0.1 0.1 0.15 1");
+}
+
+void expectFinite(const Image& img) {
+    for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v));
+}
+
+ImageMetrics expectClose(const Image& a, const Image& b, double bound, const char* what) {
+    ImageMetrics m = compareImages(a, b);
+    EXPECT_EQ(m.nanPixels, 0u) << what;
+    std::printf("  %s: rmse %.3g, max %.3g\n", what, m.rmse, m.maxAbs);
+    EXPECT_LT(m.rmse, bound) << what << " max " << m.maxAbs;
+    return m;
+}
+
+/// Renders the same scene with a Raycaster and a RayTracer of identical settings.
+struct RaycasterAndTracer {
+    Scene plain;
+    Scene traced;
+    explicit RaycasterAndTracer(const char* name)
+        : plain(shape(name, 32)), traced(shape(name, 32)) {
+        // Swap the traced scene's Raycaster for a RayTracer.
+        Network& n = *traced.net;
+        n.removeProcessor(*traced.rc);
+        auto& rt = add<RayTracer>(n, "raycaster");
+        n.connect(*traced.source->outport("volume"), rt.volume);
+        n.connect(traced.tf->tf, rt.tf);
+        n.connect(traced.eep->entry, rt.entry);
+        n.connect(traced.eep->exit, rt.exit);
+        n.connect(rt.image, traced.grab->in);
+        n.link(traced.eep->camera, rt.camera);
+        traced.rc = &rt;
+        for (Scene* s : {&plain, &traced}) {
+            s->net->setImageSize({64, 64});
+            s->tf->keys.fromString(kSphereTF);
+            s->eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");
+            phong(*s->rc);
+        }
+    }
+    RayTracer& rt() { return dynamic_cast<RayTracer&>(*traced.rc); }
+};
+
+}  // namespace
+
+// Depth 0 runs the Raycaster's shader with the ray-tracing frame around it; r = t = 0 at
+// depth 2 finds hits but gives them no weight. The acceptance bound is 1/255; measured 0 and
+// about 1e-7 (llvmpipe), since only the view vector's rounding differs.
+TEST(RayTracer, DepthZeroAndZeroWeightsEqualTheRaycaster) {
+    RaycasterAndTracer s("sphere");
+    s.plain.run();
+    s.rt().rt.depth.set(0);
+    s.traced.run();
+    ImageMetrics m = expectClose(s.traced.grab->image, s.plain.grab->image, 1.0 / 255.0, "depth 0");
+    EXPECT_LT(m.maxAbs, 1e-4);
+    s.rt().rt.depth.set(2);
+    s.rt().rt.reflectivity.set(0.0f);
+    s.rt().rt.transmissivity.set(0.0f);
+    EvaluationReport rep = s.traced.run();
+    expectClose(s.traced.grab->image, s.plain.grab->image, 1.0 / 255.0, "depth 2, r = t = 0");
+    // No secondary ray has weight: their passes are left out.
+    EXPECT_EQ(rep.find("raycaster")->stats.at("passes"), 1.0);
+}
+
+// n_outside = n_inside: the refracted ray goes straight on, so t = 1 re-casts the rest of
+// each ray from its hit. Only the sample positions behind the hit move (by less than a
+// step): measured RMSE 1e-3 (max 0.013) against the depth-0 image at rate 8; bound 2e-3.
+TEST(RayTracer, EqualIndicesRefractStraightThrough) {
+    RaycasterAndTracer s("sphere");
+    s.plain.rc->samplingRate.set(8.0f);
+    s.rt().samplingRate.set(8.0f);
+    s.plain.run();
+    s.rt().rt.depth.set(1);
+    s.rt().rt.reflectivity.set(0.0f);
+    s.rt().rt.transmissivity.set(1.0f);
+    s.rt().rt.indexOutside.set(1.3f);
+    s.rt().rt.indexInside.set(1.3f);
+    EvaluationReport rep = s.traced.run();
+    EXPECT_EQ(rep.find("raycaster")->stats.at("passes"), 2.0);
+    expectClose(s.traced.grab->image, s.plain.grab->image, 2e-3, "n1 = n2");
+    // Against that, real glass bends the rays: the image changes.
+    s.rt().rt.indexInside.set(1.6f);
+    s.traced.run();
+    ImageMetrics bent = compareImages(s.traced.grab->image, s.plain.grab->image);
+    EXPECT_GT(bent.rmse, 3e-3);  // measured 6e-3
+}
+
+// A mirror sphere (opacity hit) reflecting a sky gradient, depth 1 and 2, against the
+// reference's converged hits and analytic normals. Measured RMSE 1.3e-3 and 1.7e-3 (max
+// 0.014 and 0.056, at the silhouette where a reflected ray grazes the surface); bound 5e-3.
+TEST(RayTracer, MirrorSphereMatchesTheReference) {
+    SideBySide s(shape("sphere", 32), true);
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString(kSphereTF);
+    s.eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");
+    phong(*s.rc);
+    RayTracer& rt = s.rayTracer();
+    rt.rt.hitThreshold.set(0.5f);
+    rt.rt.reflectivity.set(0.6f);
+    rt.rt.environment.set("gradient");
+    for (int depth : {1, 2}) {
+        rt.rt.depth.set(depth);
+        s.configureGpu();
+        s.run();
+        expectFinite(s.cpu->image);
+        expectClose(s.gpu->image, s.cpu->image, 5e-3, depth == 1 ? "mirror depth 1" : "mirror depth 2");
+    }
+}
+
+// The glass sphere of networks/raytrace-cornell.xml (iso hit, n 1 / 1.5, r 0.1, t 0.9) at
+// depth 3, normals by central differences on both sides. Refraction is chaotic where the
+// voxelised sphere's normals turn fast: a few rays take another path (max 0.42), but the
+// image agrees to measured RMSE 0.013; bound 0.03.
+TEST(RayTracer, GlassSphereMatchesTheReference) {
+    SideBySide s(shape("glass-cornell", 48), true);
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString(
+        "0 1 0.25 0.2 0.5; 0.15 1 0.25 0.2 0.5; 0.2 0.25 1 0.3 0.5; 0.3 0.25 1 0.3 0.5; "
+        "0.35 0.9 0.9 0.85 0.5; 0.45 0.9 0.9 0.85 0.5; 0.5 0 0 0 0; 0.7 0 0 0 0; "
+        "0.8 0.85 0.95 1 0.01; 1 0.85 0.95 1 0.01");
+    s.eep->camera.fromString("eye=0.3 0.4 3.4;center=0 0 0;up=0 1 0;fovy=38");
+    phong(*s.rc);
+    RayTracer& rt = s.rayTracer();
+    rt.rt.hit.set("iso");
+    rt.rt.isoValue.set(0.8f);
+    rt.rt.reflectivity.set(0.1f);
+    rt.rt.transmissivity.set(0.9f);
+    rt.rt.depth.set(3);
+    s.configureGpu();
+    s.ref->referenceGradient.set("central");
+    s.run();
+    expectFinite(s.cpu->image);
+    expectClose(s.gpu->image, s.cpu->image, 0.03, "glass depth 3");
+}
+
+}  // namespace lucent::test
