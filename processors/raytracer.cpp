@@ -46,8 +46,11 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, int generation, int
     const bool spawn = generation < depth;
     auto defines = definesFor(in);
     if (generation > 0) defines["RAY_INPUT"] = "1";
-    if (spawn) defines["RAY_SPAWN"] = "1";
-    else {
+    if (spawn) {
+        defines["RAY_SPAWN"] = "1";
+        if (rt.effectiveReflectivity() + rt.effectiveTransmissivity() >= 1.0f)
+            defines["SPAWN_STOPS"] = "1";
+    } else {
         defines.erase("SPAWN_REFLECT");
         defines.erase("SPAWN_REFRACT");
     }

@@ -13,6 +13,7 @@
 //     RAY_SPAWN          1: find the first hit, write the secondary rays (outputs 1-4) and
 //                        composite only the through part (1 - r - t) after it
 //     SPAWN_REFLECT, SPAWN_REFRACT  which secondary rays exist
+//     SPAWN_STOPS        1: r + t = 1, the march ends at the hit
 //     HIT_ISO            1: a hit where s crosses isoValue; 0: where TF alpha crosses it
 //     ENVIRONMENT_GRADIENT  1: rays leaving the volume see a sky gradient
 //   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
@@ -52,6 +53,9 @@ layout(binding = 3) uniform sampler1D transferFunction;
 #ifndef SPAWN_REFRACT
 #define SPAWN_REFRACT 0
 #endif
+#ifndef SPAWN_STOPS
+#define SPAWN_STOPS 0
+#endif
 #ifndef HIT_ISO
 #define HIT_ISO 0
 #endif
@@ -80,7 +84,7 @@ uniform mat4 textureToWorld;
 #endif
 #if RAY_TRACING
 // The way back along the ray being traced: every shaded sample's view vector.
-vec3 rayViewVector;
+vec3 rayViewVector = vec3(0.0, 0.0, 1.0);
 #define SHADE_VIEW_VECTOR rayViewVector
 #endif
 #if SHADING
@@ -127,7 +131,16 @@ vec4 environment(vec3 d) {
 }
 
 #if RAY_SPAWN
-bool acrossSurface(float intensity) {
+// The hit criterion of a sample with TF coordinate `intensity` and classified alpha `a`.
+bool acrossSurface(float intensity, float a) {
+#if HIT_ISO
+    return intensity >= hitValue;
+#else
+    return a >= hitValue;
+#endif
+}
+bool acrossSurfaceAt(vec3 p) {
+    float intensity = sampleIntensity(volume, p);
 #if HIT_ISO
     return intensity >= hitValue;
 #else
@@ -222,6 +235,25 @@ bool spawnSecondary(vec3 start, vec3 dir, float a, float b, float weight, bool i
 #endif
     return true;
 }
+
+#if SPAWN_STOPS
+// No surface at a hit where the march stopped (r + t = 1): what lies behind the hit must
+// still be seen, so the ray goes on straight from b as one secondary ray of the whole weight
+// (what through = 1 gives where the march goes on).
+void spawnStraight(vec3 start, vec3 dir, float b, float weight, bool inside) {
+    vec4 o = vec4(start + dir * b, weight);
+    vec4 d = vec4(dir, inside ? 0.0 : 1.0);
+#if SPAWN_REFLECT
+    reflectOrigin = o;
+    reflectDirection = d;
+#else
+    refractOrigin = o;
+    refractDirection = d;
+#endif
+}
+#else
+void spawnStraight(vec3 start, vec3 dir, float b, float weight, bool inside) {}
+#endif
 #endif
 
 #if RAY_INPUT
@@ -298,39 +330,35 @@ void main() {
     int taken = n;
 #if RAY_SPAWN
     bool spawned = false;
+    bool stopped = false;       // the march ended at the hit (r + t = 1)
     vec4 front = vec4(0.0);     // the composite before the hit
-    float through = 1.0;        // the weight of what lies behind the hit
     float previous = 0.0;       // ray parameter of the last sample on the ray's own side
+    float across = 0.0;         // and of the first sample across
 #endif
     for (int i = 0; i < n; ++i) {
         // Midpoint rule: sample i sits at the centre of its segment.
         float s = (float(i) + 0.5) / float(n);
         vec3 p = start + dir * s;
         float intensity = sampleIntensity(volume, p);
+        vec4 c = classify(transferFunction, intensity);
 #if RAY_SPAWN
+        // Only note the hit here: its refinement and the secondary rays come after the
+        // loop, once per pixel, outside the loop's divergent control flow.
         if (!spawned) {
-            if (acrossSurface(intensity) != inside) {
-                // Bisect between the last sample on our side and this one.
-                float a = previous, b = s;
-                for (int k = 0; k < HIT_REFINE_STEPS; ++k) {
-                    float m = 0.5 * (a + b);
-                    if (acrossSurface(sampleIntensity(volume, start + dir * m)) != inside) b = m;
-                    else a = m;
-                }
+            if (acrossSurface(intensity, c.a) != inside) {
                 spawned = true;
                 front = acc;
-                if (spawnSecondary(start, dir, a, b, weight * (1.0 - acc.a), inside))
-                    through = max(1.0 - reflectivity - transmissivity, 0.0);
-                if (through == 0.0) {
-                    taken = i;
-                    break;  // nothing behind the hit is seen along this ray
-                }
+                across = s;
+#if SPAWN_STOPS
+                stopped = true;
+                taken = i;
+                break;  // nothing behind the hit is seen along this ray
+#endif
             } else {
                 previous = s;
             }
         }
 #endif
-        vec4 c = classify(transferFunction, intensity);
         if (c.a > 0.0) {
             if (!hit) {
 #if !RAY_INPUT
@@ -349,6 +377,22 @@ void main() {
             }
         }
     }
+#if RAY_SPAWN
+    float through = 1.0;  // the weight of what lies behind the hit
+    if (spawned) {
+        // Bisect between the last sample on the ray's side and the first across.
+        float a = previous, b = across;
+        for (int k = 0; k < HIT_REFINE_STEPS; ++k) {
+            float m = 0.5 * (a + b);
+            if (acrossSurfaceAt(start + dir * m) != inside) b = m;
+            else a = m;
+        }
+        if (spawnSecondary(start, dir, a, b, weight * (1.0 - front.a), inside))
+            through = max(1.0 - reflectivity - transmissivity, 0.0);
+        else if (stopped)
+            spawnStraight(start, dir, b, weight * (1.0 - front.a), inside);
+    }
+#endif
 #ifdef COUNT_SAMPLES
     countSamples(uint(taken));
 #endif
@@ -356,7 +400,7 @@ void main() {
 #if RAY_SPAWN
     // C = C_front + (1 - A_front) (through C_behind + r C_reflected + t C_refracted); the
     // secondary rays bring their part in their own passes.
-    if (spawned) result = front + through * (result - front);
+    if (spawned) result = front + (stopped ? 0.0 : through) * (result - front);
 #endif
 #if RAY_TRACING
     fragColor = weight * result;

@@ -120,6 +120,11 @@ TEST_F(RayTracingStability, ZeroGradientAtTheHit) {
     c.maxRmse = 1e-5;
     c.tf = "0 0.5 0.5 0.5 0.8; 1 0.5 0.5 0.5 0.8";
     check(c);
+    // r + t = 1 ends the march at the hit; without a surface the ray goes on straight as a
+    // secondary ray, which samples from the hit on.
+    c.r = 0.4f;
+    c.maxRmse = 1e-3;
+    check(c);
 }
 
 // Snell's law in the reference's optics: sin(theta_t) = eta sin(theta_i), unit vectors,
