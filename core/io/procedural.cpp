@@ -106,15 +106,21 @@ double cornellValue(const glm::dvec3& p) {
 }
 
 // The Cornell box for refraction: air 0.6 between walls below it (left 0.1, right 0.25,
-// floor, ceiling and back 0.4) and a glass sphere above it (1.0), so that the trilinear ramp
-// around the sphere runs from air to glass only, and no wall value lies on it: an iso
-// surface between 0.6 and 1 (the ray tracer's hit) is the sphere and nothing else.
+// floor, ceiling and back 0.4) and a glass sphere above it (1.0), so that the ramp around
+// the sphere runs from air to glass only, and no wall value lies on it: an iso surface
+// between 0.6 and 1 (the ray tracer's hit) is the sphere and nothing else. The sphere's
+// edge is a smooth ramp over kGlassEdge (0.8 at the radius), so that its normals are those
+// of a sphere, not of voxel steps; the walls stay binary.
+constexpr double kGlassEdge = 0.05;
 double glassCornellValue(const glm::dvec3& p) {
-    if (glm::length(p - kCornellSphereCentre) <= kCornellSphereRadius) return 1.0;
-    if (p.x < kWall) return 0.1;
-    if (p.x > 1.0 - kWall) return 0.25;
-    if (p.y < kWall || p.y > 1.0 - kWall || p.z < kWall) return 0.4;
-    return 0.6;
+    double r = glm::length(p - kCornellSphereCentre);
+    double glass = smoother((kCornellSphereRadius - r) / kGlassEdge + 0.5);
+    double base;
+    if (p.x < kWall) base = 0.1;
+    else if (p.x > 1.0 - kWall) base = 0.25;
+    else if (p.y < kWall || p.y > 1.0 - kWall || p.z < kWall) base = 0.4;
+    else return 0.6 + 0.4 * glass;
+    return r <= kCornellSphereRadius ? 1.0 : base;
 }
 
 struct Shape {

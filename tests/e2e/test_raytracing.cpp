@@ -139,8 +139,8 @@ TEST(RayTracer, MirrorSphereMatchesTheReference) {
 
 // The glass sphere of networks/raytrace-cornell.xml (iso hit, n 1 / 1.5, r 0.1, t 0.9) at
 // depth 3, normals by central differences on both sides. Refraction is chaotic where the
-// voxelised sphere's normals turn fast: a few rays take another path (max 0.42), but the
-// image agrees to measured RMSE 0.013; bound 0.03.
+// normals turn fast at the sphere's rim: a few rays take another path, but the
+// image agrees to measured RMSE 0.012 (max 0.35); bound 0.03.
 TEST(RayTracer, GlassSphereMatchesTheReference) {
     SideBySide s(shape("glass-cornell", 48), true);
     s.net->setImageSize({48, 48});

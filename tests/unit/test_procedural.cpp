@@ -14,7 +14,24 @@ namespace {
 
 TEST(ProceduralShapes, ListsAllShapes) {
     EXPECT_EQ(proceduralShapes(),
-              (std::vector<std::string>{"sphere", "torus", "marschner-lobb", "cube-in-cube", "cornell"}));
+              (std::vector<std::string>{"sphere", "torus", "marschner-lobb", "cube-in-cube", "cornell",
+                                        "glass-cornell"}));
+}
+
+// The ray tracer's glass box: no wall value lies between the air's 0.6 and the sphere's 1,
+// and the sphere's smooth edge puts the iso value 0.8 on its radius (0.2 about (0.6 0.25 0.45)).
+TEST(ProceduralValues, GlassCornell) {
+    EXPECT_EQ(proceduralValue("glass-cornell", {0.5, 0.6, 0.8}), 0.6);   // air
+    EXPECT_EQ(proceduralValue("glass-cornell", {0.6, 0.25, 0.45}), 1.0); // sphere centre
+    EXPECT_EQ(proceduralValue("glass-cornell", {0.02, 0.5, 0.5}), 0.1);  // left wall
+    EXPECT_EQ(proceduralValue("glass-cornell", {0.98, 0.5, 0.5}), 0.25); // right wall
+    EXPECT_EQ(proceduralValue("glass-cornell", {0.5, 0.98, 0.5}), 0.4);  // ceiling
+    EXPECT_NEAR(proceduralValue("glass-cornell", {0.8, 0.25, 0.45}), 0.8, 1e-12);
+    for (double x = 0.0; x <= 1.0; x += 0.01)
+        for (double y = 0.0; y <= 1.0; y += 0.05) {
+            double v = proceduralValue("glass-cornell", {x, y, 0.45});
+            EXPECT_TRUE(v <= 0.4 || v >= 0.6) << x << " " << y << ": " << v;
+        }
 }
 
 TEST(ProceduralShapes, UnknownShapeListsAllowed) {
