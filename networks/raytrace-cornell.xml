@@ -22,7 +22,7 @@
         <Property id="samplingRate" value="2"/>
         <Property id="background" value="0.08 0.09 0.12 1"/>
         <Property id="shading" value="phong"/>
-        <Property id="gradient" value="filteredSobel"/>
+        <Property id="gradient" value="central"/>
         <Property id="ks" value="0.3"/>
         <Property id="shininess" value="30"/>
         <Property id="light" value="type=point;position=-0.2 0.7 0.4;ambient=0.25 0.25 0.25;diffuse=1 1 1;specular=0.3 0.3 0.3;attenuation=1 0 0"/>

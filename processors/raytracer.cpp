@@ -69,6 +69,11 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, int generation, int
     program->setUniform("transmissivity", rt.effectiveTransmissivity());
     program->setUniform("indexOutside", rt.indexOutside.get());
     program->setUniform("indexInside", rt.indexInside.get());
+    auto regions = parseIndexRegions(rt.indexRegions.get());
+    program->setUniform("indexRegionCount", int(regions.size()));
+    for (std::size_t k = 0; k < regions.size(); ++k)
+        program->setUniform("indexRegions[" + std::to_string(k) + "]",
+                            glm::vec3(regions[k].lo, regions[k].hi, regions[k].n));
     bindInputs(in);
     if (generation > 0) {
         const Generation& g = generations_[std::size_t(generation)];

@@ -1,6 +1,37 @@
 #include "processors/raytracingproperties.h"
 
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/strutil.h"
+
 namespace lucent {
+
+std::vector<IndexRegion> parseIndexRegions(const std::string& text) {
+    std::vector<IndexRegion> regions;
+    std::stringstream all(text);
+    std::string part;
+    int index = 0;
+    while (std::getline(all, part, ';')) {
+        ++index;
+        if (part.find_first_not_of(" \t\r\n") == std::string::npos) continue;
+        std::istringstream in(part);
+        IndexRegion r;
+        std::string extra;
+        std::string where = "region " + std::to_string(index) + " '" + part + "'";
+        if (!(in >> r.lo >> r.hi >> r.n) || (in >> extra))
+            throw ValueError(where + ": expected three numbers 'lo hi n'");
+        if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo < 0.0f || r.hi > 1.0f || !(r.lo < r.hi))
+            throw ValueError(where + ": needs 0 <= lo < hi <= 1 (transfer-function coordinates)");
+        if (!std::isfinite(r.n) || !(r.n > 0.0f) || r.n > 100.0f)
+            throw ValueError(where + ": the refraction index must be in (0, 100]");
+        regions.push_back(r);
+        if (int(regions.size()) > kMaxIndexRegions)
+            throw ValueError("at most " + std::to_string(kMaxIndexRegions) + " index regions, got more");
+    }
+    return regions;
+}
 
 RayTracingProperties::RayTracingProperties(int defaultDepth)
     : depth("depth", "Recursion depth",
@@ -25,6 +56,10 @@ RayTracingProperties::RayTracingProperties(int defaultDepth)
       indexInside("indexInside", "Refraction index inside",
                   "Where the hit criterion is true (glass 1.5)", 1.5f, 0.01f, 100.0f,
                   InvalidationLevel::InvalidParameters),
+      indexRegions("indexRegions", "Refraction index regions",
+                   "'lo hi n; ...': the index of the material whose transfer-function "
+                   "coordinate lies in [lo, hi); elsewhere indexOutside / indexInside",
+                   "", InvalidationLevel::InvalidParameters),
       environment("environment", "Environment", "What rays leaving the volume see",
                   {{"color", "Background color"}, {"gradient", "Background to sky gradient"}},
                   "color", InvalidationLevel::InvalidProgram),
@@ -37,7 +72,7 @@ RayTracingProperties::RayTracingProperties(int defaultDepth)
 
 std::vector<Property*> RayTracingProperties::all() {
     return {&depth,        &hit,          &hitThreshold, &isoValue,     &reflectivity,
-            &transmissivity, &indexOutside, &indexInside, &environment, &skyColor};
+            &transmissivity, &indexOutside, &indexInside, &indexRegions, &environment, &skyColor};
 }
 
 float RayTracingProperties::effectiveReflectivity() const {

@@ -135,6 +135,8 @@ void ReferenceRaycaster::process(ProcessContext& ctx) {
     scene.rayTracing.transmissivity = rt.effectiveTransmissivity();
     scene.rayTracing.indexOutside = rt.indexOutside.get();
     scene.rayTracing.indexInside = rt.indexInside.get();
+    for (const IndexRegion& r : parseIndexRegions(rt.indexRegions.get()))
+        scene.rayTracing.indexRegions.push_back({r.lo, r.hi, r.n});
     scene.rayTracing.environmentGradient = rt.environment.get() == "gradient";
     scene.rayTracing.sky = glm::dvec4(rt.skyColor.get());
     scene.threads = threads.get() > 0 ? threads.get() : defaultReferenceThreads();

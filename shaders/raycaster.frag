@@ -111,6 +111,8 @@ uniform float reflectivity;       // r and t, r + t <= 1
 uniform float transmissivity;
 uniform float indexOutside;       // refraction index where the hit criterion is false
 uniform float indexInside;        // and where it is true
+uniform vec3 indexRegions[8];     // (lo, hi, n): n where the TF coordinate is in [lo, hi)
+uniform int indexRegionCount;
 const int HIT_REFINE_STEPS = 10;  // bisections of the hit: 2^-10 of a step
 #if RAY_SPAWN
 layout(location = 1) out vec4 reflectOrigin;   // xyz texture position, w weight
@@ -201,6 +203,17 @@ vec3 shade(vec3 c, vec3 p, float intensity) {
 #endif
 
 #if RAY_SPAWN
+// The refraction index at TF coordinate s on the side `across` of the hit criterion: the
+// first index region [lo, hi) that holds s, else indexOutside / indexInside.
+float refractionIndex(float s, bool across) {
+    for (int k = 0; k < indexRegionCount; ++k)
+        // A region reaching 0 or 1 also holds the coordinates beyond (the TF is constant there).
+        if ((s >= indexRegions[k].x || indexRegions[k].x <= 0.0) &&
+            (s < indexRegions[k].y || indexRegions[k].y >= 1.0))
+            return indexRegions[k].z;
+    return across ? indexInside : indexOutside;
+}
+
 // Writes the secondary rays of a hit between the ray parameters a (still on the ray's own
 // side) and b (across): the reflected ray from a, the refracted one from b, or from a when
 // the refraction is total. A zero gradient has no surface: no secondary rays, and the
@@ -222,7 +235,8 @@ bool spawnSecondary(vec3 start, vec3 dir, float a, float b, float weight, bool i
     reflectDirection = vec4(directionToTexture * R, flag);
 #endif
 #if SPAWN_REFRACT
-    float eta = inside ? indexInside / indexOutside : indexOutside / indexInside;
+    float eta = refractionIndex(sampleIntensity(volume, pa), inside) /
+                refractionIndex(sampleIntensity(volume, pb), !inside);
     float k = 1.0 - eta * eta * (1.0 - cosi * cosi);
     if (k < 0.0) {  // total internal reflection: the reflected ray, on this side
         refractOrigin = vec4(pa, weight * transmissivity);

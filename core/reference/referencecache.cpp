@@ -116,6 +116,7 @@ std::string referenceCacheKey(const ReferenceScene& s) {
         line("rayTracing.rt", formatDouble(rt.reflectivity) + " " + formatDouble(rt.transmissivity));
         line("rayTracing.indices", formatDouble(rt.indexOutside) + " " + formatDouble(rt.indexInside));
         if (rt.environmentGradient) line("rayTracing.sky", formatDVec(rt.sky));
+        for (const glm::dvec3& r : rt.indexRegions) line("rayTracing.region", formatDVec(glm::dvec4(r, 0.0)));
         line("rayTracing.gradient",
              std::string(s.gradientSource == ReferenceGradientSource::Alpha ? "alpha " : "data ") +
                  (s.gradientMode == ReferenceGradientMode::Central ? "central" : "analytic"));

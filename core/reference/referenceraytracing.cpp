@@ -20,9 +20,18 @@ void validateReferenceRayTracing(const ReferenceRayTracing& rt) {
     if (!std::isfinite(rt.indexOutside) || !(rt.indexOutside > 0.0) ||
         !std::isfinite(rt.indexInside) || !(rt.indexInside > 0.0))
         throw ValueError("reference: refraction indices must be positive and finite");
+    for (const glm::dvec3& r : rt.indexRegions)
+        if (!std::isfinite(r.z) || !(r.z > 0.0) || !std::isfinite(r.x) || !std::isfinite(r.y))
+            throw ValueError("reference: index regions need finite bounds and positive indices");
     if (!std::isfinite(rt.hitValue)) throw ValueError("reference: the hit value must be finite");
     for (int k = 0; k < 4; ++k)
         if (!std::isfinite(rt.sky[k])) throw ValueError("reference: the sky color must be finite");
+}
+
+double referenceRefractionIndex(const ReferenceRayTracing& rt, double s, bool across) {
+    for (const glm::dvec3& r : rt.indexRegions)
+        if ((s >= r.x || r.x <= 0.0) && (s < r.y || r.y >= 1.0)) return r.z;
+    return across ? rt.indexInside : rt.indexOutside;
 }
 
 ReferenceBounce referenceBounce(const glm::dvec3& d, const glm::dvec3& g, double eta) {

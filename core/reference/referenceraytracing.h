@@ -1,6 +1,8 @@
 #pragma once
 // Mirror reflection and refraction of the CPU reference, in double precision
 // (docs/raytracing.md): the optics at a hit; the recursion lives in referencerenderer.cpp.
+#include <vector>
+
 #include <glm/glm.hpp>
 
 namespace lucent {
@@ -16,6 +18,10 @@ struct ReferenceRayTracing {
     double transmissivity = 0.0;
     double indexOutside = 1.0;
     double indexInside = 1.5;
+    /// (lo, hi, n): the index where the TF coordinate lies in [lo, hi) (a region reaching 0
+    /// or 1 also holds what lies beyond); the first region that holds it wins; elsewhere
+    /// indexOutside / indexInside by the side.
+    std::vector<glm::dvec3> indexRegions;
     /// Rays leaving the volume see mix(background, sky, 0.5 + 0.5 y) (world y of their
     /// unit direction) instead of the background.
     bool environmentGradient = false;
@@ -25,6 +31,9 @@ struct ReferenceRayTracing {
 /// Throws ValueError for depth outside 0..3, r or t outside [0,1] or r + t > 1 + 1e-6,
 /// refraction indices not finite and positive, a hit value or sky not finite.
 void validateReferenceRayTracing(const ReferenceRayTracing& rt);
+
+/// The refraction index at TF coordinate s on the side `across` of the hit criterion.
+double referenceRefractionIndex(const ReferenceRayTracing& rt, double s, bool across);
 
 /// The secondary directions at a hit, in world space.
 struct ReferenceBounce {

@@ -128,8 +128,8 @@ glm::dvec4 traceRay(const PreparedScene& p, const glm::dvec3& start, const glm::
                     glm::dvec3 pa = start + dir * a, pb = start + dir * b;
                     glm::dvec3 g = referenceGradient(p.field, s.tf, s.gradientSource, pb, s.gradientMode);
                     glm::dvec3 gw = p.view.normalMatrix * (g * p.field.dims());
-                    double eta = inside ? rt.indexInside / rt.indexOutside
-                                        : rt.indexOutside / rt.indexInside;
+                    double eta = referenceRefractionIndex(rt, p.field.tfCoordinate(pa), inside) /
+                                 referenceRefractionIndex(rt, p.field.tfCoordinate(pb), !inside);
                     ReferenceBounce bounce;
                     if (glm::length(g) >= kReferenceZeroGradient) bounce = referenceBounce(worldDir, gw, eta);
                     if (bounce.surface) {

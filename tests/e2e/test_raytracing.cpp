@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.h"
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
 #include "testscene.h"
@@ -108,11 +109,41 @@ TEST(RayTracer, EqualIndicesRefractStraightThrough) {
     EvaluationReport rep = s.traced.run();
     EXPECT_EQ(rep.find("raycaster")->stats.at("passes"), 2.0);
     expectClose(s.traced.grab->image, s.plain.grab->image, 2e-3, "n1 = n2");
+    Image straight = s.traced.grab->image;
     // Against that, real glass bends the rays: the image changes.
     s.rt().rt.indexInside.set(1.6f);
     s.traced.run();
     ImageMetrics bent = compareImages(s.traced.grab->image, s.plain.grab->image);
     EXPECT_GT(bent.rmse, 3e-3);  // measured 6e-3
+    // An index region over the sphere's inside values gives it the outside's index back:
+    // the rays go straight again, to the same image as without the region and equal indices.
+    s.rt().rt.indexRegions.set("0.35 1 1.3");
+    s.traced.run();
+    ImageMetrics regions = compareImages(s.traced.grab->image, straight);
+    EXPECT_LT(regions.rmse, 1e-6) << "max " << regions.maxAbs;
+}
+
+TEST(RayTracer, IndexRegionsAreCheckedWithTheirPlace) {
+    EXPECT_TRUE(parseIndexRegions("").empty());
+    auto r = parseIndexRegions(" 0.2 0.5 1.33 ; 0.5 1 1.5 ;");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_FLOAT_EQ(r[1].n, 1.5f);
+    auto message = [](const std::string& text) {
+        try {
+            parseIndexRegions(text);
+        } catch (const ValueError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message("0.2 0.5"), "region 1 '0.2 0.5': expected three numbers 'lo hi n'");
+    EXPECT_EQ(message("0 1 1.5; 0.6 0.4 1.2"),
+              "region 2 ' 0.6 0.4 1.2': needs 0 <= lo < hi <= 1 (transfer-function coordinates)");
+    EXPECT_EQ(message("0 1 -1"), "region 1 '0 1 -1': the refraction index must be in (0, 100]");
+    EXPECT_EQ(message("0 1 nan"), "region 1 '0 1 nan': expected three numbers 'lo hi n'");
+    RayTracer rt;
+    EXPECT_THROW(rt.rt.indexRegions.fromString("0 1 1.5 extra"), ValueError);
+    EXPECT_EQ(rt.rt.indexRegions.get(), "");  // a refused value leaves the old one
 }
 
 // A mirror sphere (opacity hit) reflecting a sky gradient, depth 1 and 2, against the
@@ -161,6 +192,18 @@ TEST(RayTracer, GlassSphereMatchesTheReference) {
     s.run();
     expectFinite(s.cpu->image);
     expectClose(s.gpu->image, s.cpu->image, 0.03, "glass depth 3");
+    // The same glass as a transfer-function region of index 1.5 (the sphere's values from the
+    // iso value up to and with 1) instead of indexInside: the same image on both sides. (A
+    // region starting below the iso value would hold the hit's outside point too, and the
+    // entry would not bend.)
+    Image gpu = s.gpu->image, cpu = s.cpu->image;
+    rt.rt.indexInside.set(1.0f);
+    rt.rt.indexRegions.set("0.8 1 1.5");
+    s.configureGpu();
+    s.ref->referenceGradient.set("central");
+    s.run();
+    expectClose(s.gpu->image, gpu, 1e-6, "glass as a region, GPU");
+    expectClose(s.cpu->image, cpu, 1e-9, "glass as a region, reference");
 }
 
 }  // namespace lucent::test
