@@ -1,10 +1,12 @@
 #include "processors/builtin.h"
 
 #include "core/registry.h"
+#include "processors/colorbleeding.h"
 #include "processors/deepshadowmapper.h"
 #include "processors/entryexitpoints.h"
 #include "processors/gradientprecompute.h"
 #include "processors/imagewriter.h"
+#include "processors/localhistograms.h"
 #include "processors/raycaster.h"
 #include "processors/raytracer.h"
 #include "processors/referenceraycaster.h"
@@ -26,6 +28,8 @@ void registerBuiltinProcessors(ProcessorRegistry& r) {
     r.add<DeepShadowMapper>();
     r.add<ShadowMapper>();
     r.add<ShadowVolumeProcessor>();
+    r.add<LocalHistograms>();
+    r.add<ColorBleeding>();
     r.add<ImageWriter>();
 }
 

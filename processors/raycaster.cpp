@@ -92,6 +92,10 @@ Raycaster::Raycaster()
       shadowBias("shadowBias", "Shadow bias",
                  "Voxel lengths toward the light before shadows are looked up", 1.0f, 0.0f, 16.0f,
                  InvalidationLevel::InvalidParameters),
+      emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
+                         "Jump over bricks where the transfer function is transparent (the "
+                         "image does not change)",
+                         true, InvalidationLevel::InvalidProgram),
       countSamples("countSamples", "Count samples",
                    "Report the number of volume samples taken (statistic 'samples')", false,
                    InvalidationLevel::InvalidProgram) {
@@ -108,7 +112,8 @@ Raycaster::Raycaster()
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
              &specular, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
-             &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &countSamples})
+             &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &emptySpaceSkipping,
+             &countSamples})
         addProperty(*p);
     samplingRate.setQualityKnob();
     ertThreshold.setQualityKnob();
@@ -131,6 +136,7 @@ void Raycaster::initialize(ProcessContext&) { empty_ = std::make_unique<VertexAr
 std::map<std::string, std::string> Raycaster::shaderDefines() const {
     std::map<std::string, std::string> d;
     if (countSamples.get()) d["COUNT_SAMPLES"] = "1";
+    if (emptySpaceSkipping.get() && skippingAllowed()) d["SKIP_EMPTY"] = "1";
     if (needsGradients()) {
         if (gradient.get() == "precomputed") d["GRADIENT_PRECOMPUTED"] = "1";
         else d["GRADIENT_METHOD"] = gradientMethodDefine(gradient.get());
@@ -170,6 +176,14 @@ Raycaster::Inputs Raycaster::gatherInputs() const {
     if (mode == "colorBleeding" && !(in.colorBleeding = colorBleeding.data()))
         throw Error("shading is 'colorBleeding' but the colorBleeding inport has no data "
                     "(connect a ColorBleeding)");
+    if (in.colorBleeding && in.colorBleeding->histograms &&
+        in.colorBleeding->histograms->volumeDims != vol.dims()) {
+        glm::ivec3 d = in.colorBleeding->histograms->volumeDims;
+        throw Error("the color-bleeding data were computed for a " + std::to_string(d.x) + "x" +
+                    std::to_string(d.y) + "x" + std::to_string(d.z) + " volume but the volume is " +
+                    std::to_string(vol.dims().x) + "x" + std::to_string(vol.dims().y) + "x" +
+                    std::to_string(vol.dims().z) + " (feed LocalHistograms the raycaster's volume)");
+    }
     const std::string shadowMode = shadows.get();
     if (shadowMode != "none" && !shaded)
         throw Error("shadows '" + shadowMode + "' need shading 'phong' (shadows dim the diffuse "
@@ -216,6 +230,7 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
     program.setUniform("background", background.get());
     program.setUniform("textureToClip", frame.textureToClip());
     program.setUniform("volumeToTF", volumeTextureToTF(vol));
+    if (ranges_) program.setUniform("brickSize", float(ranges_->brickSize));
     if (needsGradients()) {
         setGradientUniforms(program, frame, vol.dims());
         program.setUniform("tfTexelSize", 1.0f / float(TransferFunction::kTableSize));
@@ -250,10 +265,28 @@ void Raycaster::bindInputs(const Inputs& in) const {
     in.exit->color().bind(1);
     in.volume->texture().bind(2);
     in.tf->texture().bind(3);
+    if (occupancy_ && emptySpaceSkipping.get() && skippingAllowed()) occupancy_->bind(15);
     if (in.gradients) in.gradients->texture->bind(4);
     if (in.shadowMap) in.shadowMap->depth->bind(5);
     if (in.deepShadowMap) in.deepShadowMap->points->bind(5);
     if (in.shadowVolume) in.shadowVolume->transmittance->bind(5);
+}
+
+void Raycaster::updateOccupancy(const Inputs& in) {
+    if (!emptySpaceSkipping.get() || !skippingAllowed()) return;
+    if (!ranges_ || rangesVolume_.lock() != in.volume) {
+        ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*in.volume));
+        rangesVolume_ = in.volume;
+        occupancy_.reset();
+    }
+    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, *in.tf, skipIsoValue());
+    if (!occupancy_) {
+        occupancy_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
+                                                 occupied.data());
+        occupancy_->setFilter(GL_NEAREST, GL_NEAREST);
+    } else {
+        occupancy_->upload(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
+    }
 }
 
 void Raycaster::resetSampleCounter() {
@@ -279,6 +312,7 @@ void Raycaster::process(ProcessContext& ctx) {
     else target_->resize(in.size);
 
     auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", definesFor(in)});
+    updateOccupancy(in);
     setUniforms(*program, in);
     bindInputs(in);
     resetSampleCounter();

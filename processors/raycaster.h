@@ -5,6 +5,7 @@
 
 #include "core/colorbleedingdata.h"
 #include "core/datatypes.h"
+#include "core/emptyspace.h"
 #include "core/gl/glbuffer.h"
 #include "core/gradientvolume.h"
 #include "core/processor.h"
@@ -51,6 +52,8 @@ namespace lucent {
 ///   shadowThreshold  opaqueRays: the opacity that blocks the light (0..1, default 0.5).
 ///   shadowBias    voxel lengths between a sample and the point whose visibility it takes
 ///                 (0..16, default 1), for every technique: avoids self-shadowing acne.
+///   emptySpaceSkipping  jump over bricks of 8^3 voxels where the transfer function is
+///                 transparent (core/emptyspace.h); the image does not change (default on).
 ///   countSamples  count the volume samples taken (one atomic add per ray) and report them
 ///                 as the "samples" statistic, for samples-per-second figures; off by
 ///                 default, and compiled out when off.
@@ -100,6 +103,7 @@ public:
     FloatProperty shadowSamplingRate;
     FloatProperty shadowThreshold;
     FloatProperty shadowBias;
+    BoolProperty emptySpaceSkipping;
     BoolProperty countSamples;
 
 protected:
@@ -132,7 +136,18 @@ protected:
     void resetSampleCounter();
     void readSampleCounter(ProcessContext& ctx) const;
 
+    /// The hit iso value a ray tracer's passes look for (bricks holding it are not empty), or
+    /// -1; and whether skipping is safe at all for its hit criterion.
+    virtual double skipIsoValue() const { return -1.0; }
+    virtual bool skippingAllowed() const { return true; }
+    /// Uploads the occupancy of the bricks for this frame's volume and transfer function
+    /// (brick ranges cached per volume) to unit 15.
+    void updateOccupancy(const Inputs& in);
+
     std::unique_ptr<Buffer> sampleCounter_;
+    std::weak_ptr<const Volume> rangesVolume_;
+    std::unique_ptr<BrickRanges> ranges_;
+    std::shared_ptr<Texture3D> occupancy_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
 };

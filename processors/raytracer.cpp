@@ -12,6 +12,15 @@ RayTracer::RayTracer() : rt(1) {
 
 bool RayTracer::needsGradients() const { return Raycaster::needsGradients() || rt.depth.get() > 0; }
 
+double RayTracer::skipIsoValue() const {
+    return rt.depth.get() > 0 && rt.hit.get() == "iso" ? rt.isoValue.get() : -1.0;
+}
+
+// An opacity hit at threshold 0 is everywhere, transparent space included.
+bool RayTracer::skippingAllowed() const {
+    return rt.depth.get() == 0 || rt.hit.get() == "iso" || rt.hitThreshold.get() > 0.0f;
+}
+
 std::map<std::string, std::string> RayTracer::shaderDefines() const {
     auto d = Raycaster::shaderDefines();
     d["RAY_TRACING"] = "1";
@@ -28,6 +37,7 @@ void RayTracer::process(ProcessContext& ctx) {
     if (!target_) target_ = std::make_shared<RenderTarget>(in.size);
     else target_->resize(in.size);
     target_->clear();
+    updateOccupancy(in);
     resetSampleCounter();
     int passes = 0;
     trace(ctx, in, 0, 0, passes);

@@ -38,6 +38,8 @@ public:
 
 protected:
     bool needsGradients() const override;
+    double skipIsoValue() const override;
+    bool skippingAllowed() const override;
 
 private:
     /// The secondary rays of one generation: reflected (0) and refracted (1), each an

@@ -68,6 +68,9 @@ ReferenceRaycaster::ReferenceRaycaster()
       referenceShadowRate("referenceShadowRate", "Reference shadow rate",
                           "Samples per voxel length of the reference's shadow rays", 16.0f, 1.0f,
                           1024.0f, InvalidationLevel::InvalidParameters),
+      emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
+                         "Ignored (the reference samples everywhere; skipping changes no pixel)",
+                         true),
       countSamples("countSamples", "Count samples", "Ignored (the reference reports no statistic)",
                    false),
       threads("threads", "Threads", "Worker threads (0: all cores)", 0, 0, 64),
@@ -86,7 +89,7 @@ ReferenceRaycaster::ReferenceRaycaster()
              &samplingRate, &referenceRate, &referenceGradient, &ertThreshold, &background, &camera, &shading,
              &ambient, &diffuse, &specular, &ka, &kd, &ks, &shininess, &light, &gradient,
              &gradientSource, &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias,
-             &referenceShadowRate, &countSamples, &threads, &cache})
+             &referenceShadowRate, &emptySpaceSkipping, &countSamples, &threads, &cache})
         addProperty(*p);
     for (Property* p : rt.all()) addProperty(*p);
     samplingRate.setQualityKnob();

@@ -21,8 +21,9 @@ namespace lucent {
 /// Outport  image: RGBA32F of ProcessContext::imageSize, color premultiplied by alpha;
 ///          depth is cleared to 1.
 /// Properties:
-///   samplingRate, ertThreshold, gradient, countSamples  accepted for compatibility and
-///                 ignored: the reference samples at referenceRate, never stops early, uses
+///   samplingRate, ertThreshold, gradient, countSamples, emptySpaceSkipping  accepted for
+///                 compatibility and ignored: the reference samples at referenceRate
+///                 everywhere, never stops early, uses
 ///                 analytic gradients for smooth procedural volumes (central differences of
 ///                 the double trilinear field otherwise) and reports no sample statistic.
 ///   referenceRate samples per voxel length of the reference (1..1024, default 32).
@@ -85,6 +86,7 @@ public:
     FloatProperty shadowThreshold;
     FloatProperty shadowBias;
     FloatProperty referenceShadowRate;
+    BoolProperty emptySpaceSkipping;
     BoolProperty countSamples;
     IntProperty threads;
     BoolProperty cache;

@@ -9,13 +9,12 @@ usage: scripts/raytrace_table.py [--lucent build/bin/lucent] [--sizes 256x256,51
 """
 import argparse
 import datetime
-import json
 import os
-import platform
-import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import benchlib
+
+ROOT = benchlib.ROOT
 
 # (label, network, what its secondary rays do)
 SCENES = [
@@ -26,25 +25,8 @@ SCENES = [
 
 
 def bench(lucent, network, size, frames):
-    cmd = [lucent, "bench", os.path.join(ROOT, "networks", network), "--json", "--size", size,
-           "--frames", str(frames), "--warmup", "1", "--orbit", "10",
-           "--vary", "raytracer.depth=0,1,2,3"]
-    out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
-    for c in out["configs"]:
-        if "error" in c:
-            sys.exit(f"{network}: {c['error']}")
-    return out["configs"], out["renderer"]
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
+    return benchlib.bench(lucent, os.path.join(ROOT, "networks", network), size, frames,
+                          "--orbit", "10", "--vary", "raytracer.depth=0,1,2,3")
 
 
 def passes(config):
@@ -83,7 +65,7 @@ def main():
         "passes at that depth (a pass whose rays all have weight 0 is left out at compile time,",
         "one with some dead pixels still runs over the whole image).",
         "",
-        f"Machine: {cpu_model()}, {os.cpu_count()} cores, {renderer}; "
+        f"Machine: {benchlib.cpu_model()}, {os.cpu_count()} cores, {renderer}; "
         f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started.",
         "",
         "| data set | secondary rays | size | depth 0, ms | depth 1 | depth 2 | depth 3 | passes | GPU memory at depth 3, MB |",

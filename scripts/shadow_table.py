@@ -9,13 +9,12 @@ usage: scripts/shadow_table.py [--lucent build/bin/lucent] [--size 512x512] [--f
 """
 import argparse
 import datetime
-import json
 import os
-import platform
-import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import benchlib
+
+ROOT = benchlib.ROOT
 
 # (label, network, the technique's `shadows` value)
 TECHNIQUES = [
@@ -29,26 +28,12 @@ TECHNIQUES = [
 
 def bench(lucent, network, technique, size, frames, orbit, light_orbit):
     """One interleaved run of the network without shadows and with `technique`."""
-    cmd = [lucent, "bench", os.path.join(ROOT, "networks", network), "--json", "--size", size,
-           "--frames", str(frames), "--warmup", "1", "--vary", f"raycaster.shadows=none,{technique}"]
+    extra = ["--vary", f"raycaster.shadows=none,{technique}"]
     if orbit:
-        cmd += ["--orbit", str(orbit)]
+        extra += ["--orbit", str(orbit)]
     if light_orbit:
-        cmd += ["--light-orbit", str(light_orbit)]
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    configs = json.loads(out)["configs"], json.loads(out)["renderer"]
-    return configs
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
+        extra += ["--light-orbit", str(light_orbit)]
+    return benchlib.bench(lucent, os.path.join(ROOT, "networks", network), size, frames, *extra)
 
 
 def main():
@@ -64,9 +49,6 @@ def main():
     for label, network, technique in TECHNIQUES:
         (fixed, renderer) = bench(a.lucent, network, technique, a.size, a.frames, 10, 0)
         (moving, _) = bench(a.lucent, network, technique, a.size, a.frames, 0, 10)
-        for c in fixed + moving:
-            if "error" in c:
-                sys.exit(f"{network}: {c['error']}")
         none_f, tech_f = fixed
         none_m, tech_m = moving
         rows.append((label, none_f["frame_ms_median"], tech_f["frame_ms_median"],
@@ -88,7 +70,7 @@ def main():
         "light-dependent cache is rebuilt each frame. Ratios are to the unshadowed frames of the",
         "same run.",
         "",
-        f"Machine: {cpu_model()}, {os.cpu_count()} cores, {renderer}; "
+        f"Machine: {benchlib.cpu_model()}, {os.cpu_count()} cores, {renderer}; "
         f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started.",
         "",
         "| technique | unshadowed, ms | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MB |",

@@ -16,6 +16,8 @@
 //     SPAWN_STOPS        1: r + t = 1, the march ends at the hit
 //     HIT_ISO            1: a hit where s crosses isoValue; 0: where TF alpha crosses it
 //     ENVIRONMENT_GRADIENT  1: rays leaving the volume see a sky gradient
+//   SKIP_EMPTY           1: jump over bricks whose occupancy (unit 15) is 0: transparent for
+//                        the transfer function everywhere (core/emptyspace.h)
 //   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
 //   SHADE_FUNCTION       extension point for plugins: a function with shadeBlinnPhong's
 //                        signature (color, world gradient, |g| in voxels, world position,
@@ -150,6 +152,11 @@ bool acrossSurfaceAt(vec3 p) {
 #endif
 }
 #endif
+#endif
+
+#ifdef SKIP_EMPTY
+layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 transparent
+uniform float brickSize;                           // voxels per brick edge
 #endif
 
 in vec2 uv;
@@ -342,6 +349,7 @@ void main() {
     vec4 acc = vec4(0.0);
     bool hit = false;
     int taken = n;
+    int skipped = 0;  // samples jumped over (SKIP_EMPTY)
 #if RAY_SPAWN
     bool spawned = false;
     bool stopped = false;       // the march ended at the hit (r + t = 1)
@@ -353,6 +361,34 @@ void main() {
         // Midpoint rule: sample i sits at the centre of its segment.
         float s = (float(i) + 0.5) / float(n);
         vec3 p = start + dir * s;
+#ifdef SKIP_EMPTY
+#if RAY_SPAWN
+        // Before its hit, a ray inside the material looks for where it leaves: a
+        // transparent brick may be that place.
+        if (!inside || spawned)
+#endif
+        {
+            vec3 cell = min(floor(floor(p * volumeDims) / brickSize),
+                            vec3(textureSize(occupancy, 0) - 1));
+            if (texelFetch(occupancy, ivec3(cell), 0).r == 0.0) {
+                // Every sample up to where the ray leaves the brick is transparent: go on
+                // with the first sample beyond, on the same sample grid.
+                vec3 lo = cell * brickSize / volumeDims, hi = (cell + 1.0) * brickSize / volumeDims;
+                float leave = 1e30;
+                for (int k = 0; k < 3; ++k) {
+                    if (dir[k] > 0.0) leave = min(leave, (hi[k] - start[k]) / dir[k]);
+                    else if (dir[k] < 0.0) leave = min(leave, (lo[k] - start[k]) / dir[k]);
+                }
+                int last = max(int(ceil(leave * float(n) - 0.5)) - 1, i);
+#if RAY_SPAWN
+                if (!spawned) previous = (float(last) + 0.5) / float(n);
+#endif
+                skipped += last - i + 1;
+                i = last;
+                continue;
+            }
+        }
+#endif
         float intensity = sampleIntensity(volume, p);
         vec4 c = classify(transferFunction, intensity);
 #if RAY_SPAWN
@@ -408,7 +444,7 @@ void main() {
     }
 #endif
 #ifdef COUNT_SAMPLES
-    countSamples(uint(taken));
+    countSamples(uint(max(taken - skipped, 0)));
 #endif
     vec4 result = overBackground(acc, env);
 #if RAY_SPAWN

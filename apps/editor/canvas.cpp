@@ -89,7 +89,12 @@ void RenderController::detach() {
     evaluator_.reset();
 }
 
-void RenderController::attach() { evaluator_ = std::make_unique<Evaluator>(doc_.network(), gl_, shaders_); }
+void RenderController::attach() {
+    evaluator_ = std::make_unique<Evaluator>(doc_.network(), gl_, shaders_);
+    evaluator_->setProgressCallback([this](const Processor& p, double fraction) {
+        emit progress(QString::fromStdString(p.name()), fraction);
+    });
+}
 
 std::vector<std::string> RenderController::imagePorts() const {
     std::vector<std::string> out;

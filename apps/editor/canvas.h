@@ -64,6 +64,8 @@ signals:
     /// level: 0 info, 1 warning, 2 error.
     void logMessage(const QString& text, int level);
     void portsChanged();
+    /// A processor's reported progress in [0,1] while it runs (long preprocessing).
+    void progress(const QString& processor, double fraction);
 
 private:
     void detach();

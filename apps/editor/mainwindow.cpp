@@ -113,6 +113,11 @@ MainWindow::MainWindow(const ProcessorRegistry& registry, GLContext* gl, ShaderM
     connect(renderer_, &RenderController::reportReady, this, &MainWindow::showReport);
     connect(renderer_, &RenderController::rendered, properties_, &PropertyPanel::refreshHistograms);
     connect(renderer_, &RenderController::portsChanged, this, &MainWindow::refreshPorts);
+    // Evaluation runs on this thread: repaint the status bar now, not after the evaluation.
+    connect(renderer_, &RenderController::progress, this, [this](const QString& name, double f) {
+        statusBar()->showMessage(tr("%1: %2%").arg(name).arg(int(f * 100.0 + 0.5)), f >= 1.0 ? 3000 : 0);
+        statusBar()->repaint();
+    });
     connect(portBox_, &QComboBox::activated, this, [this](int i) {
         renderer_->setPort(portBox_->itemText(i).toStdString());
     });

@@ -5,6 +5,7 @@
 #include <map>
 #include <cstdio>
 #include <iostream>
+#include <unistd.h>
 
 #include "apps/lucent/cli.h"
 #include "apps/lucent/frames.h"
@@ -185,6 +186,17 @@ int runCommand(Args& args) {
     } published(runningMutex, running, evaluated, &evaluator);
     if (evaluator.sinks().empty())
         std::cerr << "lucent run: warning: the network has no sink; nothing will run\n";
+    // Long preprocessing (LocalHistograms) reports its progress: a bar on a terminal only.
+    if (::isatty(STDERR_FILENO))
+        evaluator.setProgressCallback([](const Processor& p, double fraction) {
+            constexpr int width = 30;
+            fraction = std::clamp(fraction, 0.0, 1.0);
+            std::string bar(std::size_t(fraction * width + 0.5), '#');
+            bar.resize(width, ' ');
+            std::fprintf(stderr, "\r%s [%s] %3d%%%s", p.name().c_str(), bar.c_str(),
+                         int(fraction * 100.0 + 0.5), fraction >= 1.0 ? "\n" : "");
+            std::fflush(stderr);
+        });
 
     struct Stats {
         int runs = 0;

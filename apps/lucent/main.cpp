@@ -6,6 +6,10 @@
 #include "apps/lucent/cli.h"
 #include "core/error.h"
 
+namespace lucent::cli {
+int colorBleedingCommand(Args& args);  // apps/lucent/colorbleeding.cpp
+}
+
 namespace {
 
 const char* kUsage =
@@ -20,6 +24,7 @@ const char* kUsage =
     "  sweep NETWORK     render every combination of --vary values; error against time\n"
     "  gradients         each gradient estimator against an analytic gradient\n"
     "  bench NETWORK     frame times per processor: medians, spreads, GPU memory\n"
+    "  colorbleeding     color bleeding: preprocessing, frame cost and clustering error tables\n"
     "  help [COMMAND]    this text, or a command's options\n"
     "\n"
     "'lucent COMMAND --help' describes each command.\n";
@@ -56,8 +61,9 @@ int main(int argc, char** argv) {
         if (command == "sweep") return lucent::cli::sweepCommand(a);
         if (command == "gradients") return lucent::cli::gradientsCommand(a);
         if (command == "bench") return lucent::cli::benchCommand(a);
+        if (command == "colorbleeding") return lucent::cli::colorBleedingCommand(a);
         std::cerr << "lucent: unknown command '" << command
-                  << "' (commands: run, validate, list, info, compare, sweep, gradients, bench, help)\n";
+                  << "' (commands: run, validate, list, info, compare, sweep, gradients, bench, colorbleeding, help)\n";
         return 2;
     } catch (const lucent::cli::UsageError& e) {
         std::cerr << "lucent " << command << ": " << e.what() << "\n"

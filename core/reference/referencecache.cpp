@@ -64,16 +64,16 @@ std::uint64_t referenceVolumeHash(const Volume& volume) {
     return hashBytes(volume.data(), volume.byteSize(), 0x6c7563656e74ull);
 }
 
-std::string referenceCacheKey(const ReferenceScene& s) {
-    const Volume& v = s.volume;
+void appendKeyLine(std::string& key, const char* name, const std::string& value) {
+    key += name;
+    key += '=';
+    key += value;
+    key += '\n';
+}
+
+std::string volumeKeyLines(const Volume& v) {
     std::string k;
-    auto line = [&](const char* name, const std::string& value) {
-        k += name;
-        k += '=';
-        k += value;
-        k += '\n';
-    };
-    line("model", std::to_string(kReferenceModelVersion));
+    auto line = [&](const char* name, const std::string& value) { appendKeyLine(k, name, value); };
     glm::ivec3 d = v.dims();
     line("volume.dims", std::to_string(d.x) + " " + std::to_string(d.y) + " " + std::to_string(d.z));
     line("volume.type", voxelTypeName(v.type()));
@@ -86,6 +86,14 @@ std::string referenceCacheKey(const ReferenceScene& s) {
     line("volume.shape", v.proceduralShape());
     line("volume.bytes", std::to_string(v.byteSize()));
     line("volume.hash", hashToHex(referenceVolumeHash(v)));
+    return k;
+}
+
+std::string referenceCacheKey(const ReferenceScene& s) {
+    std::string k;
+    auto line = [&](const char* name, const std::string& value) { appendKeyLine(k, name, value); };
+    line("model", std::to_string(kReferenceModelVersion));
+    k += volumeKeyLines(s.volume);
     line("tf", transferFunctionToString(s.tf));
     line("camera", cameraToString(s.camera));
     line("size", std::to_string(s.size.x) + " " + std::to_string(s.size.y));

@@ -19,6 +19,13 @@ inline constexpr std::uint32_t kReferenceModelVersion = 1;
 /// $LUCENT_CACHE_DIR, else $XDG_CACHE_HOME/lucent/reference, else
 /// $HOME/.cache/lucent/reference; empty when none of them is set.
 std::filesystem::path referenceCacheDirectory();
+
+/// The lines of a cache key that name a volume: dims, type, spacing, world transform, data
+/// range, procedural shape, size and a hash of the voxels ("name=value\n" each). Every
+/// on-disk cache keyed by a volume uses them.
+std::string volumeKeyLines(const Volume& volume);
+/// Appends "name=value\n": one line of a cache key.
+void appendKeyLine(std::string& key, const char* name, const std::string& value);
 /// False when LUCENT_NO_REFERENCE_CACHE is set to anything but "" or "0".
 bool referenceCacheEnabled();
 

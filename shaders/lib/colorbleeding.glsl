@@ -1,8 +1,86 @@
-// Color bleeding and local ambient occlusion (docs/colorbleeding.md), included by
-// raycaster.frag when COLOR_BLEEDING is 1. Needs lib/shading.glsl.
-layout(binding = 6) uniform sampler3D colorBleedingClusters;
+// Color bleeding and local ambient occlusion (docs/colorbleeding.md; Ropinski et al. 2008),
+// included by raycaster.frag when COLOR_BLEEDING is 1. Needs lib/shading.glsl.
+// Two lookups per sample: the cluster id of the sample's cell (nearest), then the cluster's
+// environment color E_env (rgb) and local occlusion O_env (a). Combination in YUV (BT.601):
+//   chroma:    UV = mix(UV(tau_rgb), UV(E_env / O_env), w), w = min(strength O_env, 1), at the
+//              luminance of tau_rgb (the albedo keeps its brightness, takes the environment's hue);
+//   luminance: albedo * (ka I_a (1 - O_env) + S att kd I_d min(1 - O_env, max(N.L, 0))),
+//              i.e. Y = Y(albedo) min(1 - O_env, N.L) for white lights;
+//   specular:  + S att ks I_s (N.H)^shininess (1 - O_env) (SHADE_SPECULAR, optional).
+// Zero gradient: the ambient term only, as in shadeBlinnPhong. Every term is finite: O_env
+// is in [0,1], E_env / O_env is only formed where O_env > 1e-6.
+layout(binding = 6) uniform usampler3D colorBleedingClusters;
 layout(binding = 7) uniform sampler2D colorBleedingEnvironment;
+uniform ivec3 colorBleedingGrid;     // cells per axis of the cluster-id texture
+uniform int colorBleedingWidth;      // texels per row of the environment texture
+uniform float colorBleedingStrength;
+uniform int colorBleedingFilter;     // 0: nearest cell (2 lookups), 1: trilinear (16 lookups)
+
+vec3 rgbToYuv(vec3 c) {
+    float y = dot(c, vec3(0.299, 0.587, 0.114));
+    return vec3(y, 0.492 * (c.b - y), 0.877 * (c.r - y));
+}
+
+vec3 yuvToRgb(vec3 yuv) {
+    float r = yuv.x + yuv.z / 0.877;
+    float b = yuv.x + yuv.y / 0.492;
+    float g = (yuv.x - 0.299 * r - 0.114 * b) / 0.587;
+    return vec3(r, g, b);
+}
+
+vec4 colorBleedingEnvironmentOfCell(ivec3 cell) {
+    int id = int(texelFetch(colorBleedingClusters, cell, 0).r);
+    return texelFetch(colorBleedingEnvironment, ivec2(id % colorBleedingWidth, id / colorBleedingWidth), 0);
+}
+
+// (E_env, O_env) at texture position p: the cell containing p, or the trilinear blend of the
+// eight cells around p (cell centres at (c + 0.5) / grid, clamped at the border). One loop
+// for both with a uniform trip count: llvmpipe runs both sides of an if on a uniform, so a
+// branch would cost the nearest lookup the trilinear one's time.
+vec4 colorBleedingEnvironmentAt(vec3 p) {
+    vec3 g = vec3(colorBleedingGrid);
+    bool trilinear = colorBleedingFilter != 0;
+    vec3 q = trilinear ? p * g - 0.5 : floor(p * g);
+    ivec3 c0 = ivec3(floor(q));
+    vec3 f = trilinear ? q - vec3(c0) : vec3(0.0);  // nearest: the first tap with weight 1
+    int taps = trilinear ? 8 : 1;
+    vec4 e = vec4(0.0);
+    for (int k = 0; k < taps; ++k) {
+        ivec3 o = ivec3(k & 1, (k >> 1) & 1, k >> 2);
+        vec3 w = mix(1.0 - f, f, vec3(o));
+        e += w.x * w.y * w.z *
+             colorBleedingEnvironmentOfCell(clamp(c0 + o, ivec3(0), colorBleedingGrid - 1));
+    }
+    return e;
+}
 
 vec3 shadeColorBleeding(vec3 c, vec3 gWorld, float gLength, vec3 x, float visibility, vec3 p) {
-    return shadeBlinnPhong(c, gWorld, gLength, x, visibility);
+    vec4 env = colorBleedingEnvironmentAt(p);
+    float occlusion = clamp(env.a, 0.0, 1.0);
+    float open = 1.0 - occlusion;
+    vec3 albedo = c;
+    if (occlusion > 1e-6) {
+        vec3 environmentColor = env.rgb / occlusion;  // the neighbours' mean color
+        float w = min(colorBleedingStrength * occlusion, 1.0);
+        vec3 yuv = rgbToYuv(c);
+        yuv.yz = mix(yuv.yz, rgbToYuv(environmentColor).yz, w);
+        albedo = max(yuvToRgb(yuv), vec3(0.0));
+    }
+    vec3 color = vec3(0.0);
+#if SHADE_AMBIENT
+    color += ka * albedo * lightAmbient * open;
+#endif
+    if (gLength < ZERO_GRADIENT) return color;  // no surface: ambient only
+    SurfaceLight s = surfaceLight(gWorld, x, visibility);  // as shadeBlinnPhong
+    vec3 N = s.N, L = s.L, V = s.V;
+    float att = s.att;
+#if SHADE_DIFFUSE
+    color += att * kd * albedo * lightDiffuse * min(open, max(dot(N, L), 0.0));
+#endif
+#if SHADE_SPECULAR
+    vec3 h = V + L;
+    vec3 H = length(h) < 1e-6 ? N : normalize(h);
+    color += att * ks * lightSpecular * safePow(dot(N, H), shininess) * open;
+#endif
+    return color;
 }

@@ -31,6 +31,39 @@ const float ZERO_GRADIENT = 1e-6;
 // x^s with x^0 = 1 for every x, including 0 (pow(0, 0) is undefined in GLSL).
 float safePow(float x, float s) { return s == 0.0 ? 1.0 : pow(max(x, 0.0), s); }
 
+// What the light does at a surface sample (docs/shading-model.md): the view vector V, the
+// normal N (two-sided: turned toward V), the unit vector L toward the light (N where the light
+// sits on the sample) and the light's attenuation times its visibility. Every local lighting
+// model (Blinn-Phong, color bleeding, plugins' SHADE_FUNCTIONs) starts from it.
+struct SurfaceLight {
+    vec3 V;
+    vec3 N;
+    vec3 L;
+    float att;
+};
+SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
+    SurfaceLight s;
+#ifdef SHADE_VIEW_VECTOR
+    s.V = SHADE_VIEW_VECTOR;  // the ray tracer's rays: the way back along the ray
+#else
+    s.V = cameraOrthographic != 0 ? -viewDirection : normalize(eyePosition - x);
+#endif
+    s.N = -normalize(gradWorld);
+    if (dot(s.N, s.V) < 0.0) s.N = -s.N;  // two-sided: boundaries are lit from either side
+    vec3 toLight = lightType == 0 ? lightPosition - x : lightPosition;
+    float toLightLength = length(toLight);
+    s.L = toLightLength > 1e-12 ? toLight / toLightLength : s.N;  // light at the sample
+    s.att = 1.0;
+    if (lightType == 0) {
+        float d = toLightLength;
+        // Clamped as in the reference: a light with no constant term sitting on a sample.
+        s.att = 1.0 / max(lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d,
+                          1e-12);
+    }
+    s.att *= visibility;
+    return s;
+}
+
 // c: transfer-function color; gradWorld: world-space gradient (pointing to higher values);
 // gradLength: gradient length in voxel units; x: world position of the sample; visibility:
 // the light's visibility at the sample in [0,1] (lib/shadows.glsl; 1 without shadows), which
@@ -41,24 +74,9 @@ vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float vis
     color += ka * c * lightAmbient;
 #endif
     if (gradLength < ZERO_GRADIENT) return color;  // no surface: ambient only
-#ifdef SHADE_VIEW_VECTOR
-    vec3 V = SHADE_VIEW_VECTOR;  // the ray tracer's rays: the way back along the ray
-#else
-    vec3 V = cameraOrthographic != 0 ? -viewDirection : normalize(eyePosition - x);
-#endif
-    vec3 N = -normalize(gradWorld);
-    if (dot(N, V) < 0.0) N = -N;  // two-sided: boundaries are lit from either side
-    vec3 toLight = lightType == 0 ? lightPosition - x : lightPosition;
-    float toLightLength = length(toLight);
-    vec3 L = toLightLength > 1e-12 ? toLight / toLightLength : N;  // light at the sample
-    float att = 1.0;
-    if (lightType == 0) {
-        float d = toLightLength;
-        // Clamped as in the reference: a light with no constant term sitting on a sample.
-        att = 1.0 / max(lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d,
-                        1e-12);
-    }
-    att *= visibility;
+    SurfaceLight s = surfaceLight(gradWorld, x, visibility);
+    vec3 N = s.N, L = s.L, V = s.V;
+    float att = s.att;
 #if SHADE_DIFFUSE
     color += att * kd * c * lightDiffuse * max(dot(N, L), 0.0);
 #endif

@@ -51,17 +51,7 @@ struct RaycasterAndTracer {
     Scene traced;
     explicit RaycasterAndTracer(const char* name)
         : plain(shape(name, 32)), traced(shape(name, 32)) {
-        // Swap the traced scene's Raycaster for a RayTracer.
-        Network& n = *traced.net;
-        n.removeProcessor(*traced.rc);
-        auto& rt = add<RayTracer>(n, "raycaster");
-        n.connect(*traced.source->outport("volume"), rt.volume);
-        n.connect(traced.tf->tf, rt.tf);
-        n.connect(traced.eep->entry, rt.entry);
-        n.connect(traced.eep->exit, rt.exit);
-        n.connect(rt.image, traced.grab->in);
-        n.link(traced.eep->camera, rt.camera);
-        traced.rc = &rt;
+        traced.useRayTracer();
         for (Scene* s : {&plain, &traced}) {
             s->net->setImageSize({64, 64});
             s->tf->keys.fromString(kSphereTF);

@@ -84,7 +84,8 @@ TEST(ShadingTest, UnshadedNetworksCompileNoGradientCode) {
     auto gl = GLContext::create(GLBackend::OSMesa);
     ShaderManager shaders;
     Raycaster rc;
-    EXPECT_TRUE(rc.shaderDefines().empty());
+    // Unshaded, the only feature is empty-space skipping (on by default).
+    EXPECT_EQ(rc.shaderDefines(), (std::map<std::string, std::string>{{"SKIP_EMPTY", "1"}}));
     // The linker keeps only uniforms the code uses: voxelStep (gradients) and lightDiffuse
     // (shading) exist exactly when shading is on.
     auto unshaded = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});

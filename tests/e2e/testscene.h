@@ -80,6 +80,20 @@ struct Scene {
         EXPECT_TRUE(rep.ok()) << (rep.errors.empty() ? "" : rep.errors.front());
         return rep;
     }
+    /// Replaces the Raycaster by a RayTracer of the same name and connections (rc then
+    /// points to it).
+    RayTracer& useRayTracer() {
+        net->removeProcessor(*rc);
+        auto& rt = add<RayTracer>(*net, "raycaster");
+        net->connect(*source->outport("volume"), rt.volume);
+        net->connect(tf->tf, rt.tf);
+        net->connect(eep->entry, rt.entry);
+        net->connect(eep->exit, rt.exit);
+        net->connect(rt.image, grab->in);
+        net->link(eep->camera, rt.camera);
+        rc = &rt;
+        return rt;
+    }
 };
 
 /// source -> eep -> raycaster -> gpu, and source -> reference -> cpu, cameras linked. With

@@ -70,18 +70,9 @@ vec3 shadeAnisotropic(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float vi
     color += ka * c * lightAmbient;
 #endif
     // N, V, L and att exactly as shadeBlinnPhong derives them (docs/shading-model.md).
-    vec3 V = cameraOrthographic != 0 ? -viewDirection : normalize(eyePosition - x);
-    vec3 N = -normalize(gradWorld);
-    if (dot(N, V) < 0.0) N = -N;
-    vec3 toLight = lightType == 0 ? lightPosition - x : lightPosition;
-    float toLightLength = length(toLight);
-    vec3 L = toLightLength > 1e-12 ? toLight / toLightLength : N;
-    float att = 1.0;
-    if (lightType == 0) {
-        float d = toLightLength;
-        att = 1.0 / (lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d);
-    }
-    att *= visibility;
+    SurfaceLight s = surfaceLight(gradWorld, x, visibility);
+    vec3 N = s.N, L = s.L, V = s.V;
+    float att = s.att;
     color += att * kajiyaKayLit(c, fiberTangent(N), L, V);
     return mix(phong, color, blend);
 }

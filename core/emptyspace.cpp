@@ -1,0 +1,66 @@
+#include "core/emptyspace.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/reference/referencefield.h"
+#include "core/scene.h"
+#include "core/transferfunction.h"
+#include "core/volume.h"
+
+namespace lucent {
+
+BrickRanges computeBrickRanges(const Volume& volume, int brickSize) {
+    BrickRanges r;
+    r.brickSize = std::max(1, brickSize);
+    const glm::ivec3 dims = volume.dims();
+    r.bricks = (dims + r.brickSize - 1) / r.brickSize;
+    r.range.assign(std::size_t(r.bricks.x) * std::size_t(r.bricks.y) * std::size_t(r.bricks.z),
+                   glm::vec2(0.0f));
+    // ReferenceField::voxel reads voxels as the texture holds them (NaN -> 0, clamped indices).
+    const ReferenceField field(volume);
+    const int b = r.brickSize;
+    for (int bz = 0; bz < r.bricks.z; ++bz)
+        for (int by = 0; by < r.bricks.y; ++by)
+            for (int bx = 0; bx < r.bricks.x; ++bx) {
+                double lo = INFINITY, hi = -INFINITY;
+                for (int k = bz * b - 1; k <= std::min(bz * b + b, dims.z); ++k)
+                    for (int j = by * b - 1; j <= std::min(by * b + b, dims.y); ++j)
+                        for (int i = bx * b - 1; i <= std::min(bx * b + b, dims.x); ++i) {
+                            double v = field.voxel(i, j, k);
+                            lo = std::min(lo, v);
+                            hi = std::max(hi, v);
+                        }
+                std::size_t idx = (std::size_t(bz) * std::size_t(r.bricks.y) + std::size_t(by)) *
+                                      std::size_t(r.bricks.x) + std::size_t(bx);
+                r.range[idx] = glm::vec2(float(volumeValueToTF(volume, lo)),
+                                         float(volumeValueToTF(volume, hi)));
+            }
+    return r;
+}
+
+std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const TransferFunction& tf,
+                                         double isoValue, double margin) {
+    constexpr int n = TransferFunction::kTableSize;
+    // visible[i]: texels 0..i-1 with non-zero opacity, as a prefix count.
+    std::vector<int> visible(n + 1, 0);
+    for (int i = 0; i < n; ++i)
+        visible[i + 1] = visible[i] + (float(tf.sample((i + 0.5) / n).a) > 0.0f ? 1 : 0);
+    auto texel = [&](double s) {
+        // The lower texel a linear lookup at s reads (clamped to the edge as the sampler).
+        double c = std::clamp(s, 0.0, 1.0) * n - 0.5;
+        return std::clamp(int(std::floor(c)), 0, n - 1);
+    };
+    std::vector<std::uint8_t> occupied(ranges.range.size(), 0);
+    for (std::size_t k = 0; k < ranges.range.size(); ++k) {
+        double lo = double(ranges.range[k].x) - margin, hi = double(ranges.range[k].y) + margin;
+        int a = texel(lo), b = std::min(texel(hi) + 1, n - 1);
+        bool seen = visible[b + 1] - visible[a] > 0;
+        // A ray looking for an iso surface meets it where values reach the iso value.
+        bool iso = isoValue >= 0.0 && isoValue <= hi;
+        occupied[k] = seen || iso ? 1 : 0;
+    }
+    return occupied;
+}
+
+}  // namespace lucent

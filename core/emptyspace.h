@@ -1,0 +1,34 @@
+#pragma once
+// Empty-space skipping (docs/performance.md): per brick of the volume the range of
+// transfer-function coordinates its samples can take, and per transfer function which bricks
+// hold anything visible. A ray caster jumps over the others without changing a pixel.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace lucent {
+
+class Volume;
+class TransferFunction;
+
+/// The TF-coordinate range of every brick of `brickSize`^3 voxels, with a one-voxel apron
+/// on each side: a trilinear sample anywhere in brick b reads only voxels of b and its apron,
+/// so its value lies in the brick's range (voxels as the GPU texture holds them: non-finite
+/// float voxels count as 0).
+struct BrickRanges {
+    int brickSize = 8;
+    glm::ivec3 bricks{0};               // ceil(dims / brickSize)
+    std::vector<glm::vec2> range;       // (min, max) TF coordinate, x fastest
+};
+BrickRanges computeBrickRanges(const Volume& volume, int brickSize = 8);
+
+/// Per brick 1 where the transfer function's lookup table (TransferFunction::kTableSize
+/// texels at their centres, linearly interpolated as the shaders read it) has a non-zero
+/// opacity anywhere the brick's range reaches (widened by `margin` against rounding), else 0.
+/// `isoValue` >= 0 also marks bricks whose maximum reaches it: a ray tracer's iso hit can lie
+/// in transparent space.
+std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const TransferFunction& tf,
+                                         double isoValue = -1.0, double margin = 1e-4);
+
+}  // namespace lucent

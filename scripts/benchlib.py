@@ -1,0 +1,32 @@
+"""Shared pieces of the table scripts (shadow_table.py, raytrace_table.py, vtk_compare.py):
+the machine's description and one `lucent bench` run as parsed JSON."""
+import json
+import os
+import platform
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def bench(lucent, network, size, frames, *extra):
+    """`lucent bench NETWORK --json --size SIZE --frames FRAMES --warmup 1 EXTRA...`: the
+    configs (exits naming the network when one of them failed) and the renderer."""
+    cmd = [lucent, "bench", network, "--json", "--size", size, "--frames", str(frames),
+           "--warmup", "1", *extra]
+    out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    for c in out["configs"]:
+        if "error" in c:
+            sys.exit(f"{network}: {c['error']}")
+    return out["configs"], out["renderer"]

@@ -1,0 +1,102 @@
+// Empty-space skipping (core/emptyspace.h, the Raycaster's emptySpaceSkipping): bricks are
+// jumped over only where every sample would be transparent, on the same sample grid, so the
+// image is the same bit for bit, with fewer samples taken.
+#include <gtest/gtest.h>
+
+#include "core/emptyspace.h"
+#include "core/image/metrics.h"
+#include "core/io/volumeio.h"
+#include "core/transferfunction.h"
+#include "testscene.h"
+
+namespace lucent::test {
+namespace {
+
+std::unique_ptr<VolumeSource> shape(const char* name, int size) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set(name);
+    src->size.set(size);
+    return src;
+}
+
+/// Renders with skipping off and on; expects identical pixels and returns the two sample
+/// counts.
+std::pair<double, double> compareSkipping(Scene& s) {
+    s.rc->countSamples.set(true);
+    s.rc->emptySpaceSkipping.set(false);
+    EvaluationReport off = s.run();
+    Image plain = s.grab->image;
+    s.rc->emptySpaceSkipping.set(true);
+    EvaluationReport on = s.run();
+    ImageMetrics m = compareImages(s.grab->image, plain);
+    EXPECT_EQ(m.maxAbs, 0.0) << "rmse " << m.rmse;
+    return {off.find("raycaster")->stats.at("samples"), on.find("raycaster")->stats.at("samples")};
+}
+
+}  // namespace
+
+// A torus in mostly empty space, Phong with shadow rays: the same image, and far fewer
+// samples (measured: a third).
+TEST(EmptySpaceSkipping, SameImageFewerSamples) {
+    Scene s(shape("torus", 48));
+    s.net->setImageSize({64, 64});
+    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.6 1 0.7 0.4 0.6; 1 1 1 1 0.9");
+    s.eep->camera.fromString("eye=1.2 2.2 3;center=0 0 0;up=0 1 0;fovy=35");
+    s.rc->shading.set("phong");
+    s.rc->shadows.set("alphaRays");
+    auto [off, on] = compareSkipping(s);
+    std::printf("  samples %.0f -> %.0f\n", off, on);
+    EXPECT_LT(on, 0.6 * off);
+    // A transfer function that is opaque everywhere leaves nothing to skip.
+    s.tf->keys.fromString("0 1 1 1 0.2; 1 1 1 1 0.2");
+    auto [off2, on2] = compareSkipping(s);
+    EXPECT_EQ(on2, off2);
+}
+
+// The ray tracer's iso hit may lie where the transfer function is transparent: bricks that
+// reach the iso value are kept, and the image does not change.
+TEST(EmptySpaceSkipping, KeepsTheRayTracersIsoSurface) {
+    Scene s(shape("sphere", 64));  // its ramp spans 26 voxels: bricks between 0.5 and 0.9
+    RayTracer& rt = s.useRayTracer();
+    s.net->setImageSize({48, 48});
+    // Transparent glass between s = 0.5 and 1, seen only through its refraction.
+    s.tf->keys.fromString("0 0 0 0 0; 0.2 0 0 0 0; 0.25 1 0.5 0.2 0.5; 0.3 0 0 0 0; 1 0 0 0 0");
+    s.eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");
+    rt.shading.set("phong");
+    rt.rt.hit.set("iso");
+    rt.rt.isoValue.set(0.7f);
+    rt.rt.reflectivity.set(0.3f);
+    rt.rt.transmissivity.set(0.7f);
+    rt.rt.depth.set(2);
+    rt.rt.environment.set("gradient");
+    auto [off, on] = compareSkipping(s);
+    std::printf("  samples %.0f -> %.0f\n", off, on);
+    EXPECT_LT(on, off);
+}
+
+// Brick ranges hold every voxel a trilinear sample in the brick reads; occupancy follows
+// the lookup table's texels.
+TEST(EmptySpaceSkipping, BrickRangesAndOccupancy) {
+    Volume v(glm::ivec3(20, 10, 10), VoxelType::UInt8);
+    std::fill_n(v.as<std::uint8_t>(), v.voxelCount(), std::uint8_t(0));
+    v.setVoxel(8, 3, 3, 255);  // the first voxel of brick x = 1, in brick 0's apron
+    BrickRanges r = computeBrickRanges(v, 8);
+    EXPECT_EQ(r.bricks, glm::ivec3(3, 2, 2));
+    EXPECT_FLOAT_EQ(r.range[0].y, 1.0f);  // brick (0,0,0) reads voxel 8 through its apron
+    EXPECT_FLOAT_EQ(r.range[1].y, 1.0f);  // brick (1,0,0) holds it
+    EXPECT_FLOAT_EQ(r.range[2].y, 0.0f);  // brick (2,0,0) starts at voxel 16: too far
+    TransferFunction tf;
+    tf.setKeys({{0.0f, {0, 0, 0, 0}}, {0.5f, {0, 0, 0, 0}}, {1.0f, {1, 1, 1, 1}}});
+    auto occ = brickOccupancy(r, tf);
+    EXPECT_EQ(occ[0], 1);
+    EXPECT_EQ(occ[1], 1);
+    EXPECT_EQ(occ[2], 0);
+    // An iso value keeps the bricks that reach it, transparent or not.
+    TransferFunction clear;
+    clear.setKeys({{0.0f, {0, 0, 0, 0}}, {1.0f, {0, 0, 0, 0}}});
+    EXPECT_EQ(brickOccupancy(r, clear)[0], 0);
+    EXPECT_EQ(brickOccupancy(r, clear, 0.7)[0], 1);
+    EXPECT_EQ(brickOccupancy(r, clear, 0.7)[2], 0);
+}
+
+}  // namespace lucent::test
