@@ -2,6 +2,7 @@
 # Idempotent dependency installer for Lucent on Debian 12 (run as root).
 # Installs only the packages that are missing; does nothing when all are present.
 #   --fuzz  also clang and its libFuzzer/sanitizer runtimes (scripts/fuzz.sh, CI)
+#   --vtk   also VTK's Python bindings for scripts/vtk_compare.py (not needed to build or test)
 set -euo pipefail
 
 PACKAGES=(
@@ -15,6 +16,9 @@ PACKAGES=(
 )
 if [ "${1:-}" = "--fuzz" ]; then
   PACKAGES=(clang libclang-rt-dev)
+fi
+if [ "${1:-}" = "--vtk" ]; then
+  PACKAGES=(python3-vtk9 xvfb xauth)
 fi
 
 missing=()

@@ -9,7 +9,8 @@ Run it with Debian's python3-vtk9 under Xvfb (VTK's render window needs an X dis
     apt-get install -y python3-vtk9 xvfb
     xvfb-run -a -s "-screen 0 1024x1024x24" /usr/bin/python3 scripts/vtk_compare.py
 
-Modes: unshaded DVR and Blinn-Phong DVR. Shadows: VTK 9.1 (Debian 12) has no volumetric
+Modes: unshaded DVR and Blinn-Phong DVR (Lucent with central differences per sample, and
+with precomputed gradients as VTK's precomputed normals). Shadows: VTK 9.1 (Debian 12) has no volumetric
 shadows, so that row quotes the frame time of Lucent's cached shadow volume alone.
 Rounds alternate a VTK frame of every mode with a Lucent bench of every mode, so both see
 the same load; medians are taken over the rounds.
@@ -31,6 +32,7 @@ import benchlib
 ROOT = benchlib.ROOT
 NETWORK = os.path.join(ROOT, "networks", "mri-phong.xml")
 SHADOWED = os.path.join(ROOT, "networks", "shadows-volume.xml")
+PRECOMPUTED = os.path.join(ROOT, "networks", "mri-precomputed.xml")
 SAMPLING_RATE = 2.0  # samples per voxel: sample distance 0.5 voxel
 
 
@@ -194,7 +196,7 @@ def main():
         print(f"{mode}: " + cmp.stdout.strip().replace("\n", "; "), file=sys.stderr)
 
     vtk_ms = {"unshaded": [], "phong": []}
-    lucent_ms = {"unshaded": [], "phong": [], "shadowVolume": []}
+    lucent_ms = {"unshaded": [], "phong": [], "precomputed": [], "shadowVolume": []}
     renderer = ""
     for r in range(a.rounds):
         for mode, shaded in (("unshaded", False), ("phong", True)):
@@ -203,16 +205,20 @@ def main():
                                                      "raycaster.shading=none,phong")
         lucent_ms["unshaded"].append(none_ms)
         lucent_ms["phong"].append(phong_ms)
+        (pre_ms,), _ = lucent_bench(a.lucent, a.size, PRECOMPUTED, "raycaster.gradient=precomputed")
+        lucent_ms["precomputed"].append(pre_ms)
         (sv_ms,), _ = lucent_bench(a.lucent, a.size, SHADOWED, "raycaster.shadows=shadowVolume")
         lucent_ms["shadowVolume"].append(sv_ms)
         print(f"round {r + 1}/{a.rounds}: VTK {vtk_ms['unshaded'][-1]:.0f}/{vtk_ms['phong'][-1]:.0f} ms, "
-              f"Lucent {none_ms:.0f}/{phong_ms:.0f}/{sv_ms:.0f} ms", file=sys.stderr)
+              f"Lucent {none_ms:.0f}/{phong_ms:.0f}/{pre_ms:.0f}/{sv_ms:.0f} ms", file=sys.stderr)
 
     med = {k: statistics.median(v) for k, v in list(vtk_ms.items())}
     lmed = {k: statistics.median(v) for k, v in lucent_ms.items()}
     rows = [
         ("unshaded DVR", med["unshaded"], lmed["unshaded"]),
-        ("Blinn-Phong DVR", med["phong"], lmed["phong"]),
+        ("Blinn-Phong DVR, central differences per sample", med["phong"], lmed["phong"]),
+        ("Blinn-Phong DVR, precomputed gradients (VTK: precomputed normals)", med["phong"],
+         lmed["precomputed"]),
         ("Phong + shadows (Lucent: cached shadow volume)", None, lmed["shadowVolume"]),
     ]
     lines = [

@@ -71,6 +71,10 @@ uniform float ertThreshold;    // early ray termination when accumulated alpha r
 uniform vec4 background;       // straight (not premultiplied) color
 uniform mat4 textureToClip;    // for the depth of the first contributing sample
 
+#ifdef SKIP_EMPTY
+#include "lib/emptyspace.glsl"
+#endif
+
 #if SHADING || RAY_SPAWN
 #if GRADIENT_PRECOMPUTED
 layout(binding = 4) uniform sampler3D gradientVolume;
@@ -152,11 +156,6 @@ bool acrossSurfaceAt(vec3 p) {
 #endif
 }
 #endif
-#endif
-
-#ifdef SKIP_EMPTY
-layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 transparent
-uniform float brickSize;                           // voxels per brick edge
 #endif
 
 in vec2 uv;
@@ -368,18 +367,11 @@ void main() {
         if (!inside || spawned)
 #endif
         {
-            vec3 cell = min(floor(floor(p * volumeDims) / brickSize),
-                            vec3(textureSize(occupancy, 0) - 1));
-            if (texelFetch(occupancy, ivec3(cell), 0).r == 0.0) {
+            vec3 cell;
+            if (emptyBrick(p, cell)) {
                 // Every sample up to where the ray leaves the brick is transparent: go on
                 // with the first sample beyond, on the same sample grid.
-                vec3 lo = cell * brickSize / volumeDims, hi = (cell + 1.0) * brickSize / volumeDims;
-                float leave = 1e30;
-                for (int k = 0; k < 3; ++k) {
-                    if (dir[k] > 0.0) leave = min(leave, (hi[k] - start[k]) / dir[k]);
-                    else if (dir[k] < 0.0) leave = min(leave, (lo[k] - start[k]) / dir[k]);
-                }
-                int last = max(int(ceil(leave * float(n) - 0.5)) - 1, i);
+                int last = max(int(ceil(brickLeave(start, dir, cell) * float(n) - 0.5)) - 1, i);
 #if RAY_SPAWN
                 if (!spawned) previous = (float(last) + 0.5) / float(n);
 #endif

@@ -11,6 +11,19 @@
 
 namespace lucent::cli {
 
+namespace {
+/// RGB as opaque RGBA, so that an image from another renderer (often RGB) compares with
+/// Lucent's RGBA output.
+Image opaqueRGBA(const Image& rgb) {
+    Image out(rgb.width, rgb.height, 4);
+    for (std::size_t i = 0, n = std::size_t(rgb.width) * std::size_t(rgb.height); i < n; ++i) {
+        for (int c = 0; c < 3; ++c) out.pixels[i * 4 + std::size_t(c)] = rgb.pixels[i * 3 + std::size_t(c)];
+        out.pixels[i * 4 + 3] = 1.0f;
+    }
+    return out;
+}
+}  // namespace
+
 int compareCommand(Args& args) {
     std::vector<std::string> files;
     std::string diff;
@@ -21,7 +34,8 @@ int compareCommand(Args& args) {
             std::cout << "usage: lucent compare A B [--diff HEATMAP.png] [--scale E] [--json]\n\n"
                          "Compares two images of equal size over RGBA: RMSE, PSNR (dB, signal range\n"
                          "[0,1]; inf for identical images), mean SSIM, largest absolute channel\n"
-                         "difference, and the count of pixels with NaN/Inf in either image.\n"
+                         "difference, and the count of pixels with NaN/Inf in either image. An RGB\n"
+                         "image compares with an RGBA one as opaque (alpha 1).\n"
                          "  --diff FILE  write a color-mapped error image (black: no error, white:\n"
                          "               the largest error or --scale; green: non-finite pixels)\n"
                          "  --scale E    error that maps to white (default: the largest error)\n"
@@ -39,6 +53,8 @@ int compareCommand(Args& args) {
     if (scale < 0.0) throw UsageError("--scale must not be negative");
     Image a = readImage(files[0]);
     Image b = readImage(files[1]);
+    if (a.channels == 3 && b.channels == 4) a = opaqueRGBA(a);
+    if (a.channels == 4 && b.channels == 3) b = opaqueRGBA(b);
     ImageMetrics m;
     try {
         m = compareImages(a, b);

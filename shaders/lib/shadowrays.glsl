@@ -45,8 +45,21 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     int n = int(clamp(ceil(len * shadowRate), 1.0, float(MAX_SHADOW_SAMPLES)));
     float dt = len / float(n);
     float T = 1.0;
+#ifdef SKIP_EMPTY
+    // Transparent bricks dim nothing and block nothing (unless a threshold of 0 makes every
+    // sample block): the ray jumps over them on its own sample grid, as the primary rays do.
+    bool skip = !opaque || shadowThreshold > 0.0;
+#endif
     for (int i = 0; i < n; ++i) {
-        float a = classify(transferFunction, sampleIntensity(volume, o + u * ((float(i) + 0.5) * dt))).a;
+        vec3 q = o + u * ((float(i) + 0.5) * dt);
+#ifdef SKIP_EMPTY
+        vec3 cell;
+        if (skip && emptyBrick(q, cell)) {
+            i = max(int(ceil(brickLeave(o, u, cell) / dt - 0.5)) - 1, i);
+            continue;
+        }
+#endif
+        float a = classify(transferFunction, sampleIntensity(volume, q)).a;
         if (opaque) {
             if (a >= shadowThreshold) return 0.0;
         } else if (a > 0.0) {

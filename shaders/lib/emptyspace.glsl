@@ -1,0 +1,25 @@
+// Empty-space skipping (core/emptyspace.h, docs/performance.md): the occupancy of the
+// bricks of brickSize^3 voxels (0: the transfer function is transparent for every sample in
+// the brick). Needs `volumeDims`. The Raycaster binds the occupancy to unit 15 when its
+// `emptySpaceSkipping` is on (define SKIP_EMPTY).
+#pragma once
+
+layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 transparent
+uniform float brickSize;                           // voxels per brick edge
+
+// The brick of texture position p (the brick of the voxel p lies in), and whether it is empty.
+bool emptyBrick(vec3 p, out vec3 cell) {
+    cell = min(floor(floor(p * volumeDims) / brickSize), vec3(textureSize(occupancy, 0) - 1));
+    return texelFetch(occupancy, ivec3(cell), 0).r == 0.0;
+}
+
+// The parameter s at which start + s dir leaves brick `cell` (texture space).
+float brickLeave(vec3 start, vec3 dir, vec3 cell) {
+    vec3 lo = cell * brickSize / volumeDims, hi = (cell + 1.0) * brickSize / volumeDims;
+    float leave = 1e30;
+    for (int k = 0; k < 3; ++k) {
+        if (dir[k] > 0.0) leave = min(leave, (hi[k] - start[k]) / dir[k]);
+        else if (dir[k] < 0.0) leave = min(leave, (lo[k] - start[k]) / dir[k]);
+    }
+    return leave;
+}
