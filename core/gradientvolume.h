@@ -12,9 +12,13 @@
 namespace lucent {
 
 struct GradientVolume {
-    /// RGBA16F or RGBA32F, one texel per voxel: xyz = gradient of the transfer-function
-    /// coordinate in voxel units (docs/shading-model.md), w = its length.
+    /// One texel per voxel. RGBA16F or RGBA32F: xyz = gradient of the transfer-function
+    /// coordinate in voxel units (docs/shading-model.md), w = its length. RGBA8_SNORM
+    /// (`packed`): xyz = v = (g / |g|) sqrt(min(|g| / kPackedScale, 1)), w = |v|; a shader
+    /// decodes g = v |v| kPackedScale.
     std::shared_ptr<Texture3D> texture;
+    bool packed = false;
+    static constexpr float kPackedScale = 2.0f;
     glm::ivec3 dims{0};
     std::string method;  // the filter that computed it ("central", "sobel", ...)
 };

@@ -1,5 +1,8 @@
 #include "processors/gradientprecompute.h"
 
+#include <map>
+#include <string>
+
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
 #include "processors/raycaster.h"
@@ -10,7 +13,10 @@ GradientPrecompute::GradientPrecompute()
     : method("method", "Method", "Gradient estimator", gradientFilterOptions(), "sobel",
              InvalidationLevel::InvalidProgram),
       format("format", "Format", "Storage precision",
-             {{"float16", "16-bit float"}, {"float32", "32-bit float"}}, "float16",
+             {{"float16", "16-bit float (8 bytes per voxel)"},
+              {"float32", "32-bit float (16 bytes per voxel)"},
+              {"snorm8", "8-bit direction and square-root length (4 bytes per voxel)"}},
+             "float16",
              InvalidationLevel::InvalidResult) {
     addPort(volume);
     addPort(gradients);
@@ -22,15 +28,19 @@ GradientPrecompute::GradientPrecompute()
 
 void GradientPrecompute::process(ProcessContext& ctx) {
     auto vol = volume.data();
-    const bool half = format.get() == "float16";
-    const GLenum internal = half ? GL_RGBA16F : GL_RGBA32F;
-    auto program = ctx.shaders->program(
-        {"", "", "gradientprecompute.comp",
-         {{"GRADIENT_METHOD", gradientMethodDefine(method.get())},
-          {"GRADIENT_FORMAT", half ? "rgba16f" : "rgba32f"}}});
+    const std::string& f = format.get();
+    const bool packed = f == "snorm8";
+    const GLenum internal = packed ? GL_RGBA8_SNORM : f == "float16" ? GL_RGBA16F : GL_RGBA32F;
+    std::map<std::string, std::string> defines{
+        {"GRADIENT_METHOD", gradientMethodDefine(method.get())},
+        {"GRADIENT_FORMAT", packed ? "rgba8_snorm" : f == "float16" ? "rgba16f" : "rgba32f"}};
+    if (packed) defines["GRADIENT_PACKED"] = "1";
+    auto program = ctx.shaders->program({"", "", "gradientprecompute.comp", defines});
     auto out = std::make_shared<GradientVolume>();
     out->dims = vol->dims();
     out->method = method.get();
+    out->packed = packed;
+    program->setUniform("packedScale", GradientVolume::kPackedScale);
     out->texture = std::make_shared<Texture3D>(vol->dims(), internal, GL_RGBA, GL_FLOAT, nullptr);
 
     glm::vec3 dims(vol->dims());

@@ -6,6 +6,7 @@
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
 #include "core/shadinguniforms.h"
+#include "core/strutil.h"
 
 namespace lucent {
 
@@ -217,6 +218,11 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     auto defines = shaderDefines();
     // The deep shadow map's lookup filter comes with its data, not with a property of ours.
     if (in.deepShadowMap) defines["DEEP_SHADOW_BILINEAR"] = in.deepShadowMap->bilinear ? "1" : "0";
+    // So does the precomputed gradients' encoding.
+    if (in.gradients && in.gradients->packed) {
+        defines["GRADIENT_PACKED"] = "1";
+        defines["GRADIENT_PACKED_SCALE"] = "float(" + formatFloat(GradientVolume::kPackedScale) + ")";
+    }
     return defines;
 }
 

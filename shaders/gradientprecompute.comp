@@ -1,5 +1,7 @@
 // One gradient per voxel centre, with the same estimators the raycaster uses per sample.
-// GRADIENT_FORMAT is the image format qualifier (rgba16f or rgba32f).
+// GRADIENT_FORMAT is the image format qualifier (rgba16f, rgba32f or rgba8_snorm); with
+// GRADIENT_PACKED (rgba8_snorm) a texel is the direction scaled by sqrt(min(|g| /
+// packedScale, 1)) (core/gradientvolume.h).
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 4) in;
 
 #include "lib/sampling.glsl"
@@ -8,10 +10,21 @@ layout(binding = 2) uniform sampler3D volume;
 
 layout(binding = 0, GRADIENT_FORMAT) uniform writeonly image3D gradientImage;
 uniform ivec3 dims;
+uniform float packedScale;
 
 void main() {
     ivec3 v = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(v, dims))) return;
     vec3 g = computeGradient((vec3(v) + 0.5) / vec3(dims));
+#ifdef GRADIENT_PACKED
+    float len = length(g);
+    // v = g sqrt(|g| / packedScale) / |g|: |v| = sqrt(|g| / packedScale). Interpolating v
+    // weights each voxel's direction by the square root of its length (near what
+    // interpolating g does), and the square root spends the 8 bits on small gradients.
+    float w = sqrt(min(len / packedScale, 1.0));
+    vec4 t = len > 0.0 ? vec4(g / len * w, w) : vec4(0.0);
+    imageStore(gradientImage, v, t);
+#else
     imageStore(gradientImage, v, vec4(g, length(g)));
+#endif
 }

@@ -3,6 +3,8 @@
 //   SHADING              0 none, 1 Blinn-Phong
 //   GRADIENT_METHOD      GRADIENT_FORWARD .. GRADIENT_FILTERED_SOBEL (lib/gradients.glsl)
 //   GRADIENT_PRECOMPUTED 1: read gradients from the GradientVolume texture
+//   GRADIENT_PACKED      its texels are RGBA8_SNORM directions scaled by sqrt length
+//                        (GRADIENT_PACKED_SCALE: GradientVolume::kPackedScale)
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
 //   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
 //   SHADOW_MODE          SHADOW_NONE .. SHADOW_VOLUME (lib/shadows.glsl), with SHADING only
@@ -175,7 +177,12 @@ void countSamples(uint n) {
 // The gradient at p in voxel units (precomputed, or estimated by GRADIENT_METHOD).
 vec3 gradientAt(vec3 p, float intensity) {
 #if GRADIENT_PRECOMPUTED
+#ifdef GRADIENT_PACKED
+    vec3 v = texture(gradientVolume, p).xyz;
+    vec3 g = v * (length(v) * GRADIENT_PACKED_SCALE);  // core/gradientvolume.h
+#else
     vec3 g = texture(gradientVolume, p).xyz;
+#endif
 #if GRADIENT_FROM_ALPHA
     // Chain rule: grad a(s) = a'(s) grad s, a' from the lookup table.
     float da = (classify(transferFunction, intensity + tfTexelSize).a -

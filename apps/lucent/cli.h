@@ -72,5 +72,6 @@ int compareCommand(Args& args);
 int sweepCommand(Args& args);
 int gradientsCommand(Args& args);
 int benchCommand(Args& args);
+int colorBleedingCommand(Args& args);  // apps/lucent/colorbleeding.cpp
 
 }  // namespace lucent::cli

@@ -6,10 +6,6 @@
 #include "apps/lucent/cli.h"
 #include "core/error.h"
 
-namespace lucent::cli {
-int colorBleedingCommand(Args& args);  // apps/lucent/colorbleeding.cpp
-}
-
 namespace {
 
 const char* kUsage =

@@ -106,6 +106,40 @@ TEST(ShadingTest, UnshadedNetworksCompileNoGradientCode) {
     shaders.clear();
 }
 
+// The compact format (RGBA8_SNORM: direction scaled by the square root of the length, 4 bytes
+// per voxel) shades nearly like float32 gradients. Its 8-bit normals turn by up to half a
+// degree, which the specular lobe (shininess 20, ks 1) magnifies: measured RMSE 0.019,
+// bound 0.04; it buys half the memory of float16, not speed (docs/performance.md).
+TEST(ShadingTest, PackedGradientsShadeLikeFloatOnes) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set("marschner-lobb");
+    src->size.set(24);
+    Scene s(std::move(src));
+    s.net->setImageSize({48, 48});
+    auto& pre = add<GradientPrecompute>(*s.net, "gradients");
+    s.net->connect(*s.source->outport("volume"), pre.volume);
+    s.net->connect(pre.gradients, s.rc->gradients);
+    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
+    s.rc->shading.set("phong");
+    s.rc->gradient.set("precomputed");
+    pre.method.set("central");
+    pre.format.set("float32");
+    s.run();
+    Image reference = s.grab->image;
+    pre.format.set("snorm8");
+    s.run();
+    double sq = 0.0;
+    for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(s.grab->image.pixels[i]));
+        sq += std::pow(reference.pixels[i] - s.grab->image.pixels[i], 2.0);
+    }
+    double rmse = std::sqrt(sq / double(reference.pixels.size()));
+    std::printf("  snorm8 against float32: rmse %.3g\n", rmse);
+    EXPECT_LT(rmse, 0.04);
+    EXPECT_GT(rmse, 0.0);  // it is another encoding, really used
+    EXPECT_TRUE(pre.gradients.data()->packed);
+}
+
 TEST(ShadingTest, PrecomputedGradientsMatchOnTheFlyAndAreReusedAcrossCameraMoves) {
     auto src = std::make_unique<VolumeSource>();
     src->generator.set("marschner-lobb");
