@@ -34,14 +34,14 @@ std::string fixed(double v, int digits = 2) {
     return buf;
 }
 
-/// Applies "--set processor.property=value".
-void applySet(Network& net, const std::string& spec) {
+/// Applies "--set processor.property=value" (or --then-set's: `flag` names it in errors).
+void applySet(Network& net, const std::string& spec, const std::string& flag = "--set") {
     try {
         applySetting(net, spec);
     } catch (const SettingSyntaxError& e) {
-        throw UsageError(std::string("--set ") + e.what());
+        throw UsageError(flag + " " + e.what());
     } catch (const Error& e) {
-        throw UsageError(std::string("--set: ") + e.what());
+        throw UsageError(flag + ": " + e.what());
     }
 }
 
@@ -53,6 +53,9 @@ const char* kRunHelp =
     "\n"
     "options:\n"
     "  --set PROC.PROP=VALUE  set a property before running (repeatable)\n"
+    "  --then-set PROC.PROP=VALUE  set a property before the second frame (repeatable; needs\n"
+    "                         --frames 2 or more): the runs per processor then show what the\n"
+    "                         change re-ran, e.g. a transfer-function edit\n"
     "  --output DIR           folder for writers' relative paths (created; default: .)\n"
     "  --size WxH             image size (default: the network's, else 512x512)\n"
     "  --gl osmesa|egl        headless GL backend (default: osmesa)\n"
@@ -94,6 +97,7 @@ double parseTimeout(const std::string& s) {
 int runCommand(Args& args) {
     std::string networkPath;
     std::vector<std::string> sets;
+    std::vector<std::string> thenSets;  // applied before the second frame
     std::filesystem::path outputDir;
     std::optional<glm::ivec2> size;
     GLBackend backend = GLBackend::OSMesa;
@@ -108,6 +112,7 @@ int runCommand(Args& args) {
             std::cout << kRunHelp;
             return 0;
         } else if (args.flag("--set")) sets.push_back(args.value("--set"));
+        else if (args.flag("--then-set")) thenSets.push_back(args.value("--then-set"));
         else if (args.flag("--output")) outputDir = args.value("--output");
         else if (args.flag("--size")) size = parseSize(args.value("--size"));
         else if (args.flag("--gl")) backend = parseGLOption(args.value("--gl"));
@@ -153,6 +158,20 @@ int runCommand(Args& args) {
     rt.loadPlugins(pluginDirs);
     auto net = loadNetwork(networkPath, rt.registry);
     for (auto& s : sets) applySet(*net, s);
+    if (!thenSets.empty() && frames < 2)
+        throw UsageError("--then-set applies before the second frame: it needs --frames 2 or more");
+    // Checked now, so that a mistake stops the run before anything is rendered: each value is
+    // set and the old one put back.
+    for (auto& s : thenSets) {
+        auto eq = s.find('=');
+        std::string old;
+        try {
+            if (eq != std::string::npos) old = net->findProperty(s.substr(0, eq)).toString();
+        } catch (const Error&) {
+        }
+        applySet(*net, s, "--then-set");
+        net->findProperty(s.substr(0, eq)).fromString(old);
+    }
     if (size) net->setImageSize(*size);
     if (!outputDir.empty()) {
         std::error_code ec;
@@ -210,6 +229,8 @@ int runCommand(Args& args) {
     std::vector<std::string> outputs;
     for (int f = 0; f < frames; ++f) {
         if (f > 0 && orbit != 0.0) orbitCameras(*net, float(orbit));
+        if (f == 1)
+            for (auto& s : thenSets) applySet(*net, s, "--then-set");
         EvaluationReport rep = evaluator.evaluate();
         frameMs.push_back(rep.wallMs);
         for (auto& e : rep.errors) {

@@ -234,6 +234,35 @@ TEST_F(ColorBleedingTest, CliSecondRunWithAnotherTfLoadsThePreprocessing) {
     std::filesystem::remove_all(out);
 }
 
+// The acceptance in one `lucent run --json`: a transfer function changed before the
+// second frame re-runs ColorBleeding and the Raycaster, not the preprocessing.
+TEST_F(ColorBleedingTest, CliTfChangeInOneRunRerunsOnlyTheCheapStep) {
+    auto out = freshDir("colorbleeding-thenset");
+    std::string env = "LUCENT_CACHE_DIR=" + quoted(dir_) + " ";
+    auto r = runLucent("run " + network("colorbleeding-cornell.xml") + " --output " + quoted(out) +
+                           " --size 48x48 --json --frames 2 --then-set 'tf.keys=0 0 0 0 0; 0.15 0 "
+                           "0 0 0; 0.2 0 0.3 1 0.8; 1 1 1 0 0.8'",
+                       env);
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_TRUE(contains(r.out, "\"name\":\"histograms\",\"type\":\"LocalHistograms\",\"runs\":1"))
+        << r.out;
+    EXPECT_TRUE(contains(r.out, "\"name\":\"colorbleeding\",\"type\":\"ColorBleeding\",\"runs\":2"))
+        << r.out;
+    EXPECT_TRUE(contains(r.out, "\"type\":\"Raycaster\",\"runs\":2")) << r.out;
+    // A mistake in the later value stops the run before the first frame, naming the flag.
+    std::filesystem::remove(out / "colorbleeding-cornell.png");
+    auto bad = runLucent("run " + network("colorbleeding-cornell.xml") + " --output " + quoted(out) +
+                             " --frames 2 --then-set tf.keys=x",
+                         env);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(contains(bad.out, "--then-set: property 'tf.keys'")) << bad.out;
+    EXPECT_FALSE(std::filesystem::exists(out / "colorbleeding-cornell.png"));
+    auto once = runLucent("run " + network("colorbleeding-cornell.xml") + " --then-set tf.keys=x", env);
+    EXPECT_EQ(once.exitCode, 2);
+    EXPECT_TRUE(contains(once.out, "needs --frames 2 or more")) << once.out;
+    std::filesystem::remove_all(out);
+}
+
 TEST_F(ColorBleedingTest, MriNetworkRenders) {
     auto out = freshDir("colorbleeding-mri");
     auto r = runLucent("run " + network("colorbleeding-mri.xml") + " --output " + quoted(out) +
