@@ -48,7 +48,6 @@ void bindColorBleeding(Program& program, const ColorBleedingData& data) {
     if (data.histograms) program.setUniform("colorBleedingGrid", data.histograms->grid);
     program.setUniform("colorBleedingWidth", std::max(data.width, 1));
     program.setUniform("colorBleedingStrength", data.strength);
-    program.setUniform("colorBleedingFilter", data.trilinear ? 1 : 0);
 }
 
 }  // namespace lucent

@@ -218,6 +218,7 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     auto defines = shaderDefines();
     // The deep shadow map's lookup filter comes with its data, not with a property of ours.
     if (in.deepShadowMap) defines["DEEP_SHADOW_BILINEAR"] = in.deepShadowMap->bilinear ? "1" : "0";
+    if (in.colorBleeding) defines["COLOR_BLEEDING_TRILINEAR"] = in.colorBleeding->trilinear ? "1" : "0";
     // So does the precomputed gradients' encoding.
     if (in.gradients && in.gradients->packed) {
         defines["GRADIENT_PACKED"] = "1";
@@ -285,7 +286,11 @@ void Raycaster::updateOccupancy(const Inputs& in) {
         rangesVolume_ = in.volume;
         occupancy_.reset();
     }
-    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, *in.tf, skipIsoValue());
+    const double iso = skipIsoValue();
+    if (occupancy_ && occupancyKeys_ == in.tf->keys() && occupancyIso_ == iso) return;
+    occupancyKeys_ = in.tf->keys();
+    occupancyIso_ = iso;
+    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, *in.tf, iso);
     if (!occupancy_) {
         occupancy_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
                                                  occupied.data());

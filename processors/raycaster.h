@@ -140,14 +140,18 @@ protected:
     /// -1; and whether skipping is safe at all for its hit criterion.
     virtual double skipIsoValue() const { return -1.0; }
     virtual bool skippingAllowed() const { return true; }
-    /// Uploads the occupancy of the bricks for this frame's volume and transfer function
-    /// (brick ranges cached per volume) to unit 15.
+    /// Makes the occupancy of the bricks for this frame's volume and transfer function
+    /// (brick ranges cached per volume; the occupancy re-made only when the TF keys or the
+    /// iso value change), bound to unit 15 by bindInputs.
     void updateOccupancy(const Inputs& in);
 
     std::unique_ptr<Buffer> sampleCounter_;
     std::weak_ptr<const Volume> rangesVolume_;
     std::unique_ptr<BrickRanges> ranges_;
     std::shared_ptr<Texture3D> occupancy_;
+    /// What occupancy_ was made from: a camera move re-uses it.
+    std::vector<TFKey> occupancyKeys_;
+    double occupancyIso_ = -1.0;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
 };

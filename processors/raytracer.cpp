@@ -142,8 +142,8 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, int generation, int
     VertexArray::unbind();
     RenderTarget::deactivate();
     ++passes;
+    // Rendering into a texture and then sampling it needs no barrier (only image stores do).
     if (!spawn) return;
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
     if (reflect) trace(ctx, in, generation + 1, 0, passes);
     if (refract) trace(ctx, in, generation + 1, 1, passes);
 }

@@ -1,5 +1,7 @@
 """Shared pieces of the table scripts (shadow_table.py, raytrace_table.py, vtk_compare.py):
 the machine's description and one `lucent bench` run as parsed JSON."""
+import argparse
+import datetime
 import json
 import os
 import platform
@@ -30,3 +32,19 @@ def bench(lucent, network, size, frames, *extra):
         if "error" in c:
             sys.exit(f"{network}: {c['error']}")
     return out["configs"], out["renderer"]
+
+
+def parser(doc, out):
+    """The options every table script has: --lucent, --frames (default 5) and --out (default
+    `out`, relative to the repository)."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--lucent", default=os.path.join(ROOT, "build", "bin", "lucent"))
+    ap.add_argument("--frames", type=int, default=5)
+    ap.add_argument("--out", default=os.path.join(ROOT, out))
+    return ap
+
+
+def machine(renderer, load, extra=""):
+    """The "Machine: ..." line of a table: CPU, cores, GL renderer, date, load when it started."""
+    return (f"Machine: {cpu_model()}, {os.cpu_count()} cores, {renderer}; {extra}"
+            f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started")

@@ -7,8 +7,6 @@ interleaved in one run so that the ratios hold on a busy machine.
 usage: scripts/raytrace_table.py [--lucent build/bin/lucent] [--sizes 256x256,512x512]
                                  [--frames 5] [--out docs/raytracing-performance.md]
 """
-import argparse
-import datetime
 import os
 import sys
 
@@ -37,11 +35,8 @@ def passes(config):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--lucent", default=os.path.join(ROOT, "build", "bin", "lucent"))
+    ap = benchlib.parser(__doc__, "docs/raytracing-performance.md")
     ap.add_argument("--sizes", default="256x256,512x512")
-    ap.add_argument("--frames", type=int, default=5)
-    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "raytracing-performance.md"))
     a = ap.parse_args()
 
     load = os.getloadavg()[0]
@@ -65,8 +60,7 @@ def main():
         "passes at that depth (a pass whose rays all have weight 0 is left out at compile time,",
         "one with some dead pixels still runs over the whole image).",
         "",
-        f"Machine: {benchlib.cpu_model()}, {os.cpu_count()} cores, {renderer}; "
-        f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started.",
+        benchlib.machine(renderer, load) + ".",
         "",
         "| data set | secondary rays | size | depth 0, ms | depth 1 | depth 2 | depth 3 | passes | GPU memory at depth 3, MB |",
         "|---|---|---|---|---|---|---|---|---|",

@@ -7,8 +7,6 @@ the unshadowed frame.
 usage: scripts/shadow_table.py [--lucent build/bin/lucent] [--size 512x512] [--frames 5]
                                [--out docs/shadows-performance.md]
 """
-import argparse
-import datetime
 import os
 import sys
 
@@ -37,11 +35,8 @@ def bench(lucent, network, technique, size, frames, orbit, light_orbit):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--lucent", default=os.path.join(ROOT, "build", "bin", "lucent"))
+    ap = benchlib.parser(__doc__, "docs/shadows-performance.md")
     ap.add_argument("--size", default="512x512")
-    ap.add_argument("--frames", type=int, default=5)
-    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "shadows-performance.md"))
     a = ap.parse_args()
 
     load = os.getloadavg()[0]
@@ -70,8 +65,7 @@ def main():
         "light-dependent cache is rebuilt each frame. Ratios are to the unshadowed frames of the",
         "same run.",
         "",
-        f"Machine: {benchlib.cpu_model()}, {os.cpu_count()} cores, {renderer}; "
-        f"{datetime.date.today().isoformat()}; load average {load:.1f} when it started.",
+        benchlib.machine(renderer, load) + ".",
         "",
         "| technique | unshadowed, ms | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MB |",
         "|---|---|---|---|---|---|---|",

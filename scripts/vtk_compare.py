@@ -19,7 +19,6 @@ usage: scripts/vtk_compare.py [--lucent build/bin/lucent] [--size 512] [--rounds
                               [--out out/vtk-compare] [--markdown FILE]
 """
 import argparse
-import datetime
 import os
 import statistics
 import subprocess
@@ -230,9 +229,8 @@ def main():
             lines.append(f"| {label} | no volumetric shadows in VTK 9.1 | {l:.0f} | - |")
         else:
             lines.append(f"| {label} | {v:.0f} | {l:.0f} | {l / v:.2f}× |")
-    head = (f"Machine: {benchlib.cpu_model()}, {os.cpu_count()} cores, {renderer}; VTK "
-            f"{__import__('vtk').vtkVersion.GetVTKVersion()}; {datetime.date.today().isoformat()}; "
-            f"load average {load:.1f} when it started; {a.size}², sample distance 0.5 voxel, "
+    head = (benchlib.machine(renderer, load, f"VTK {__import__('vtk').vtkVersion.GetVTKVersion()}; ") +
+            f"; {a.size}², sample distance 0.5 voxel, "
             f"median of {a.rounds} rounds, camera orbiting 10° per frame.")
     print(head)
     print("\n".join(lines))

@@ -152,9 +152,9 @@ bool acrossSurface(float intensity, float a) {
 bool acrossSurfaceAt(vec3 p) {
     float intensity = sampleIntensity(volume, p);
 #if HIT_ISO
-    return intensity >= hitValue;
+    return acrossSurface(intensity, 0.0);
 #else
-    return classify(transferFunction, intensity).a >= hitValue;
+    return acrossSurface(intensity, classify(transferFunction, intensity).a);
 #endif
 }
 #endif
@@ -278,8 +278,6 @@ void spawnStraight(vec3 start, vec3 dir, float b, float weight, bool inside) {
     refractDirection = d;
 #endif
 }
-#else
-void spawnStraight(vec3 start, vec3 dir, float b, float weight, bool inside) {}
 #endif
 #endif
 
@@ -438,8 +436,10 @@ void main() {
         }
         if (spawnSecondary(start, dir, a, b, weight * (1.0 - front.a), inside))
             through = max(1.0 - reflectivity - transmissivity, 0.0);
-        else if (stopped)
+#if SPAWN_STOPS
+        else
             spawnStraight(start, dir, b, weight * (1.0 - front.a), inside);
+#endif
     }
 #endif
 #ifdef COUNT_SAMPLES

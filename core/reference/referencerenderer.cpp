@@ -35,13 +35,15 @@ struct PreparedScene {
     bool shaded;
     bool shadowed;
     ReferenceShadowLight shadowLight;
+    glm::dmat3 worldToTextureDir;  // directions from world to texture space (ray tracing)
 
     explicit PreparedScene(const ReferenceScene& s)
         : scene(s), view(makeReferenceView(s.camera, s.volume, s.size)), field(s.volume),
           phong{s.ambient, s.diffuse, s.specular, s.ka, s.kd, s.ks, s.shininess, s.light},
           shaded(s.shading == ReferenceShadingMode::Phong),
           shadowed(shaded && s.shadows.mode != ReferenceShadowMode::None && (s.diffuse || s.specular)),
-          shadowLight(referenceShadowLight(s.light, view.textureToWorld)) {}
+          shadowLight(referenceShadowLight(s.light, view.textureToWorld)),
+          worldToTextureDir(glm::inverse(glm::dmat3(view.textureToWorld))) {}
 };
 
 /// a' = 1 - (1 - a)^dt, evaluated as -expm1(dt log1p(-a)) so that small opacities and small
@@ -134,9 +136,8 @@ glm::dvec4 traceRay(const PreparedScene& p, const glm::dvec3& start, const glm::
                     if (glm::length(g) >= kReferenceZeroGradient) bounce = referenceBounce(worldDir, gw, eta);
                     if (bounce.surface) {
                         through = std::max(1.0 - rt.reflectivity - rt.transmissivity, 0.0);
-                        glm::dmat3 toTexture = glm::inverse(glm::dmat3(p.view.textureToWorld));
                         auto child = [&](const glm::dvec3& o, const glm::dvec3& w, bool side) {
-                            glm::dvec3 d = toTexture * w;
+                            glm::dvec3 d = p.worldToTextureDir * w;
                             double s0, s1;
                             glm::dvec3 o2 = glm::clamp(o, glm::dvec3(0.0), glm::dvec3(1.0));
                             if (!clipToUnitBox(o2, d, s0, s1)) s1 = 0.0;
@@ -184,15 +185,11 @@ glm::dvec4 integratePixel(const PreparedScene& p, int x, int y) {
     ReferenceRay ray = referenceRay(p.view, x, y);
     if (!ray.hit) {
         glm::dvec4 env = s.background;
-        if (s.rayTracing.depth > 0) {
-            // The environment in the pixel's direction, as the GPU's primary pass.
-            double ndcX = (x + 0.5) / s.size.x * 2.0 - 1.0, ndcY = (y + 0.5) / s.size.y * 2.0 - 1.0;
-            glm::dvec4 a = p.view.clipToTexture * glm::dvec4(ndcX, ndcY, -1.0, 1.0);
-            glm::dvec4 b = p.view.clipToTexture * glm::dvec4(ndcX, ndcY, 1.0, 1.0);
-            glm::dvec3 d = glm::dvec3(b) / b.w - glm::dvec3(a) / a.w;
+        glm::dvec3 origin, d;
+        // The environment in the pixel's direction, as the GPU's primary pass.
+        if (s.rayTracing.depth > 0 && referencePixelRay(p.view, x, y, origin, d))
             env = referenceEnvironment(s.rayTracing, s.background,
                                        glm::dmat3(p.view.textureToWorld) * d);
-        }
         return glm::dvec4(glm::dvec3(env) * env.a, env.a);
     }
     return traceRay(p, ray.entry, ray.exit - ray.entry, false, 0);

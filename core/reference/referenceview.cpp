@@ -68,17 +68,23 @@ bool clipToUnitBox(const glm::dvec3& origin, const glm::dvec3& dir, double& s0, 
     return std::isfinite(s1) && s1 > s0;
 }
 
-ReferenceRay referenceRay(const ReferenceView& view, int x, int y) {
-    ReferenceRay ray;
+bool referencePixelRay(const ReferenceView& view, int x, int y, glm::dvec3& origin,
+                       glm::dvec3& dir) {
     glm::dvec2 ndc((x + 0.5) / view.size.x * 2.0 - 1.0, (y + 0.5) / view.size.y * 2.0 - 1.0);
     glm::dvec4 a4 = view.clipToTexture * glm::dvec4(ndc, -1.0, 1.0);
     glm::dvec4 b4 = view.clipToTexture * glm::dvec4(ndc, 1.0, 1.0);
-    if (!(a4.w != 0.0) || !(b4.w != 0.0)) return ray;
-    glm::dvec3 a = glm::dvec3(a4) / a4.w;
-    glm::dvec3 b = glm::dvec3(b4) / b4.w;
-    glm::dvec3 dir = b - a;
+    if (!(a4.w != 0.0) || !(b4.w != 0.0)) return false;
+    origin = glm::dvec3(a4) / a4.w;
+    dir = glm::dvec3(b4) / b4.w - origin;
     for (int i = 0; i < 3; ++i)
-        if (!std::isfinite(a[i]) || !std::isfinite(dir[i])) return ray;
+        if (!std::isfinite(origin[i]) || !std::isfinite(dir[i])) return false;
+    return true;
+}
+
+ReferenceRay referenceRay(const ReferenceView& view, int x, int y) {
+    ReferenceRay ray;
+    glm::dvec3 a, dir;
+    if (!referencePixelRay(view, x, y, a, dir)) return ray;
     double s0, s1;
     if (!clipToUnitBox(a, dir, s0, s1)) return ray;
     ray.hit = true;

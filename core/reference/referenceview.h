@@ -49,6 +49,11 @@ struct ReferenceRay {
 /// parallel to faces never divide 0 by 0. Returns false when s1 <= s0.
 bool clipToUnitBox(const glm::dvec3& origin, const glm::dvec3& dir, double& s0, double& s1);
 
+/// The unclipped ray of pixel (x, y): a = unproject(ndc, -1) and b - a as below; false when
+/// they are not finite.
+bool referencePixelRay(const ReferenceView& view, int x, int y, glm::dvec3& origin,
+                       glm::dvec3& dir);
+
 /// The ray of pixel (x, y), y counted from the bottom row: ndc = ((x + 0.5) / W * 2 - 1,
 /// (y + 0.5) / H * 2 - 1); a = unproject(ndc, -1), b = unproject(ndc, +1) through
 /// clipToTexture; the segment a + s (b - a), s >= 0 (beyond the near plane) clipped to the

@@ -14,7 +14,6 @@ layout(binding = 7) uniform sampler2D colorBleedingEnvironment;
 uniform ivec3 colorBleedingGrid;     // cells per axis of the cluster-id texture
 uniform int colorBleedingWidth;      // texels per row of the environment texture
 uniform float colorBleedingStrength;
-uniform int colorBleedingFilter;     // 0: nearest cell (2 lookups), 1: trilinear (16 lookups)
 
 vec3 rgbToYuv(vec3 c) {
     float y = dot(c, vec3(0.299, 0.587, 0.114));
@@ -33,25 +32,27 @@ vec4 colorBleedingEnvironmentOfCell(ivec3 cell) {
     return texelFetch(colorBleedingEnvironment, ivec2(id % colorBleedingWidth, id / colorBleedingWidth), 0);
 }
 
-// (E_env, O_env) at texture position p: the cell containing p, or the trilinear blend of the
-// eight cells around p (cell centres at (c + 0.5) / grid, clamped at the border). One loop
-// for both with a uniform trip count: llvmpipe runs both sides of an if on a uniform, so a
-// branch would cost the nearest lookup the trilinear one's time.
+// (E_env, O_env) at texture position p: the cell containing p (2 lookups), or with
+// COLOR_BLEEDING_TRILINEAR (a define from the port data, as the deep shadow map's filter:
+// llvmpipe pays for both sides of a branch on a uniform) the trilinear blend of the eight
+// cells around p (16 lookups; cell centres at (c + 0.5) / grid, clamped at the border).
 vec4 colorBleedingEnvironmentAt(vec3 p) {
     vec3 g = vec3(colorBleedingGrid);
-    bool trilinear = colorBleedingFilter != 0;
-    vec3 q = trilinear ? p * g - 0.5 : floor(p * g);
+#if COLOR_BLEEDING_TRILINEAR
+    vec3 q = p * g - 0.5;
     ivec3 c0 = ivec3(floor(q));
-    vec3 f = trilinear ? q - vec3(c0) : vec3(0.0);  // nearest: the first tap with weight 1
-    int taps = trilinear ? 8 : 1;
+    vec3 f = q - vec3(c0);
     vec4 e = vec4(0.0);
-    for (int k = 0; k < taps; ++k) {
+    for (int k = 0; k < 8; ++k) {
         ivec3 o = ivec3(k & 1, (k >> 1) & 1, k >> 2);
         vec3 w = mix(1.0 - f, f, vec3(o));
         e += w.x * w.y * w.z *
              colorBleedingEnvironmentOfCell(clamp(c0 + o, ivec3(0), colorBleedingGrid - 1));
     }
     return e;
+#else
+    return colorBleedingEnvironmentOfCell(clamp(ivec3(floor(p * g)), ivec3(0), colorBleedingGrid - 1));
+#endif
 }
 
 vec3 shadeColorBleeding(vec3 c, vec3 gWorld, float gLength, vec3 x, float visibility, vec3 p) {

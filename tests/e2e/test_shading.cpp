@@ -106,21 +106,38 @@ TEST(ShadingTest, UnshadedNetworksCompileNoGradientCode) {
     shaders.clear();
 }
 
+namespace {
+
+/// Marschner-Lobb 24^3 at 48x48, Phong, with a GradientPrecompute "gradients" feeding the
+/// raycaster's gradients inport.
+struct PrecomputedScene {
+    Scene s;
+    GradientPrecompute& pre;
+    PrecomputedScene() : s(mlSource()), pre(add<GradientPrecompute>(*s.net, "gradients")) {
+        s.net->setImageSize({48, 48});
+        s.net->connect(*s.source->outport("volume"), pre.volume);
+        s.net->connect(pre.gradients, s.rc->gradients);
+        s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
+        s.rc->shading.set("phong");
+    }
+    static std::unique_ptr<VolumeSource> mlSource() {
+        auto src = std::make_unique<VolumeSource>();
+        src->generator.set("marschner-lobb");
+        src->size.set(24);
+        return src;
+    }
+};
+
+}  // namespace
+
 // The compact format (RGBA8_SNORM: direction scaled by the square root of the length, 4 bytes
 // per voxel) shades nearly like float32 gradients. Its 8-bit normals turn by up to half a
 // degree, which the specular lobe (shininess 20, ks 1) magnifies: measured RMSE 0.019,
 // bound 0.04; it buys half the memory of float16, not speed (docs/performance.md).
 TEST(ShadingTest, PackedGradientsShadeLikeFloatOnes) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("marschner-lobb");
-    src->size.set(24);
-    Scene s(std::move(src));
-    s.net->setImageSize({48, 48});
-    auto& pre = add<GradientPrecompute>(*s.net, "gradients");
-    s.net->connect(*s.source->outport("volume"), pre.volume);
-    s.net->connect(pre.gradients, s.rc->gradients);
-    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
-    s.rc->shading.set("phong");
+    PrecomputedScene ps;
+    Scene& s = ps.s;
+    GradientPrecompute& pre = ps.pre;
     s.rc->gradient.set("precomputed");
     pre.method.set("central");
     pre.format.set("float32");
@@ -141,16 +158,9 @@ TEST(ShadingTest, PackedGradientsShadeLikeFloatOnes) {
 }
 
 TEST(ShadingTest, PrecomputedGradientsMatchOnTheFlyAndAreReusedAcrossCameraMoves) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("marschner-lobb");
-    src->size.set(24);
-    Scene s(std::move(src));
-    s.net->setImageSize({48, 48});
-    auto& pre = add<GradientPrecompute>(*s.net, "gradients");
-    s.net->connect(*s.source->outport("volume"), pre.volume);
-    s.net->connect(pre.gradients, s.rc->gradients);
-    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
-    s.rc->shading.set("phong");
+    PrecomputedScene ps;
+    Scene& s = ps.s;
+    GradientPrecompute& pre = ps.pre;
     s.rc->ertThreshold.set(1.0f);
     pre.format.set("float32");
     pre.method.set("central");
