@@ -14,8 +14,10 @@ endif()
 option(LUCENT_ASSERTIONS "Keep assert() active in optimized builds" ON)
 option(LUCENT_BUILD_TESTS "Build the test suite" ON)
 option(LUCENT_BUILD_EDITOR "Build the Qt editor" ON)
-# Hostile-input builds (docs/testing.md): LUCENT_FUZZ builds only the libraries and the
-# libFuzzer targets of tests/fuzz (clang); LUCENT_SANITIZE builds everything with ASan + UBSan.
+# Hostile-input builds (docs/testing.md): LUCENT_FUZZ instruments everything for libFuzzer and
+# adds the targets of tests/fuzz (clang); LUCENT_SANITIZE builds everything with ASan + UBSan.
+# scripts/hostile-build.sh configures both in one build tree, so that the sanitizer suite and
+# the fuzz targets share one compile of the libraries.
 option(LUCENT_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 option(LUCENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -25,17 +27,27 @@ if(LUCENT_FUZZ)
       "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
   endif()
   # The libraries get coverage instrumentation without libFuzzer's main; the targets link it.
+  # Test binaries built in the same tree link without it: the sanitizer runtime answers the
+  # coverage callbacks with no-ops.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g)
+    -fno-omit-frame-pointer
+    -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/coverage-ignore.txt)
   add_link_options(-fsanitize=address,undefined)
-  set(LUCENT_BUILD_TESTS OFF)
   set(LUCENT_BUILD_EDITOR OFF)
 endif()
 if(LUCENT_SANITIZE)
   # Any report aborts (halt_on_error, -fno-sanitize-recover), so ctest sees a failure.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g)
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(LUCENT_FUZZ OR LUCENT_SANITIZE)
+  # Reports need file and line, not full debug information, which doubles the compile time.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g1)
+  endif()
 endif()
 
 if(LUCENT_ASSERTIONS)
@@ -62,7 +74,6 @@ add_subdirectory(core)
 add_subdirectory(processors)
 if(LUCENT_FUZZ)
   add_subdirectory(tests/fuzz)
-  return()
 endif()
 add_subdirectory(modules)
 add_subdirectory(apps)

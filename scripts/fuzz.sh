@@ -1,25 +1,23 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz (clang, ASan + UBSan, LUCENT_FUZZ=ON) into
-# build-fuzz and runs each for SECONDS_PER_TARGET seconds (default 60), one after the other.
+# Builds the libFuzzer targets of tests/fuzz (clang, ASan + UBSan, LUCENT_FUZZ=ON; the build
+# tree scripts/sanitize.sh shares, made by scripts/hostile-build.sh) and runs each for
+# SECONDS_PER_TARGET seconds (default 60), one after the other.
 # The seeds in tests/fuzz/corpus/<target> stay untouched: each target grows a working corpus in
-# build-fuzz/corpus/<target>; crashes land in build-fuzz/artifacts/. Exit status 1 when any
+# build-hostile/corpus/<target>; crashes land in build-hostile/artifacts/. Exit status 1 when any
 # target finds a crash, a leak, a sanitizer report, a timeout or an out-of-memory, or when an
 # input of tests/fuzz/regressions/<target> (each once a finding, since fixed) fails again.
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]
 #   FUZZ_TARGETS="fuzz_nrrd fuzz_mhd" scripts/fuzz.sh 600     # a subset
 #   FUZZ_RUNS=1000000 scripts/fuzz.sh 3600                    # stop each at 1e6 executions
-# Environment: FUZZ_BUILD_DIR (build-fuzz), JOBS (build parallelism), FUZZ_TARGETS, FUZZ_RUNS.
+# Environment: HOSTILE_BUILD_DIR (build-hostile), JOBS (build parallelism), FUZZ_TARGETS,
+# FUZZ_RUNS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-60}
-BUILD_DIR=${FUZZ_BUILD_DIR:-build-fuzz}
-JOBS=${JOBS:-$(nproc)}
+BUILD_DIR=${HOSTILE_BUILD_DIR:-build-hostile}
 
-bash scripts/install-deps.sh --fuzz
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DLUCENT_FUZZ=ON >/dev/null
-cmake --build "$BUILD_DIR" --parallel "$JOBS"
+bash scripts/hostile-build.sh lucent_fuzz_targets
 
 targets=${FUZZ_TARGETS:-$(cd tests/fuzz && ls fuzz_*.cpp | sed 's/\.cpp$//')}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1}

@@ -1,26 +1,23 @@
 #!/usr/bin/env bash
 # Builds core, processors and the unit and stability tests with AddressSanitizer and
-# UndefinedBehaviorSanitizer (gcc, -DLUCENT_SANITIZE=ON) into build-asan and runs them. Any
-# report (memory error, leak, undefined behaviour) aborts the test binary and fails the run.
+# UndefinedBehaviorSanitizer (clang; the build tree scripts/fuzz.sh shares, made by
+# scripts/hostile-build.sh) and runs them. Any report (memory error, leak, undefined behaviour)
+# aborts the test binary and fails the run.
 #
 #   scripts/sanitize.sh                         # unit tests, then the stability suite
 #   SANITIZE_FILTER='PropertyTest.*:VolumeIO.*' scripts/sanitize.sh   # a gtest filter
 #   SANITIZE_SUITES=unit scripts/sanitize.sh    # only the unit tests
-# Environment: ASAN_BUILD_DIR (build-asan), JOBS (build parallelism), SANITIZE_FILTER,
+# Environment: HOSTILE_BUILD_DIR (build-hostile), JOBS (build parallelism), SANITIZE_FILTER,
 # SANITIZE_SUITES ("unit stability"). Leaks inside Mesa/llvmpipe are suppressed by
 # tests/lsan.supp (see there); nothing of Lucent's own is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BUILD_DIR=${ASAN_BUILD_DIR:-build-asan}
-JOBS=${JOBS:-$(nproc)}
+BUILD_DIR=${HOSTILE_BUILD_DIR:-build-hostile}
 SUITES=${SANITIZE_SUITES:-unit stability}
 
-bash scripts/install-deps.sh
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLUCENT_SANITIZE=ON \
-  -DLUCENT_BUILD_EDITOR=OFF >/dev/null
 targets=()
 for s in $SUITES; do targets+=("lucent_${s}_tests"); done
-cmake --build "$BUILD_DIR" --parallel "$JOBS" --target "${targets[@]}"
+bash scripts/hostile-build.sh "${targets[@]}"
 
 root=$PWD
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_odr_violation=0${ASAN_EXTRA_OPTIONS:+:$ASAN_EXTRA_OPTIONS}"
