@@ -84,6 +84,21 @@ std::vector<Processor*> Evaluator::schedule(const std::vector<Processor*>& targe
     return order;
 }
 
+void Evaluator::setImageScale(double scale) {
+    if (!(scale > 0.0 && scale <= 1.0))
+        throw ValueError("image scale " + std::to_string(scale) + " is outside (0, 1]");
+    if (scale == imageScale_) return;
+    const glm::ivec2 before = imageSize();
+    imageScale_ = scale;
+    if (imageSize() != before) network_.invalidateImageSized();
+}
+
+glm::ivec2 Evaluator::imageSize() const {
+    const glm::ivec2 full = network_.imageSize();
+    if (imageScale_ == 1.0) return full;
+    return glm::max(glm::ivec2(glm::round(glm::dvec2(full) * imageScale_)), glm::ivec2(1));
+}
+
 std::string Evaluator::activity() const {
     std::lock_guard<std::mutex> lock(activityMutex_);
     return activity_;
@@ -162,7 +177,7 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
         ProcessContext ctx;
         ctx.gl = gl_;
         ctx.shaders = shaders_;
-        ctx.imageSize = network_.imageSize();
+        ctx.imageSize = imageSize();
         ctx.level = maxLevel(p->invalidationLevel(), InvalidationLevel::InvalidResult);
         ctx.evaluation = report.evaluation;
         if (progress_) ctx.progress = [this, p](double f) { progress_(*p, f); };

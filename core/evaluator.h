@@ -55,6 +55,14 @@ public:
     /// Measure GL time with timer queries (default on when a GL context is given).
     void setGpuTiming(bool on) { gpuTiming_ = on; }
 
+    /// Renders at `scale` (0, 1] of the network's image size, without touching the network
+    /// (nothing to save): the editor's interactive quality while the camera moves
+    /// (core/adaptiveresolution.h). A change re-runs only what depends on the image size.
+    void setImageScale(double scale);
+    double imageScale() const { return imageScale_; }
+    /// The size the next evaluation renders: the network's, scaled, at least 1x1.
+    glm::ivec2 imageSize() const;
+
     /// Hears ProcessContext::reportProgress of every processor while it runs (same thread).
     using ProgressCallback = std::function<void(const Processor&, double fraction)>;
     void setProgressCallback(ProgressCallback cb) { progress_ = std::move(cb); }
@@ -71,6 +79,7 @@ private:
     GLContext* gl_;
     ShaderManager* shaders_;
     bool gpuTiming_;
+    double imageScale_ = 1.0;
     ProgressCallback progress_;
     std::uint64_t evaluations_ = 0;
     unsigned query_ = 0;

@@ -318,8 +318,13 @@ void Network::setImageSize(glm::ivec2 size) {
                          " is outside 1x1 .. 16384x16384");
     if (size == imageSize_) return;
     imageSize_ = size;
-    for (auto& proc : processors_) proc->invalidate(InvalidationLevel::InvalidResult);
+    invalidateImageSized();
     notify([&](NetworkObserver& o) { o.settingsChanged(); });
+}
+
+void Network::invalidateImageSized() {
+    for (auto& proc : processors_)
+        if (proc->usesImageSize()) proc->invalidate(InvalidationLevel::InvalidResult);
 }
 
 void Network::addObserver(NetworkObserver* o) {

@@ -98,9 +98,12 @@ public:
     /// Relative output paths resolve against this (default: the current directory).
     const std::filesystem::path& outputDirectory() const { return outputDir_; }
     void setOutputDirectory(std::filesystem::path p);
-    /// Size of rendered images; changing it invalidates every processor.
+    /// Size of rendered images; changing it invalidates the processors that use it
+    /// (Processor::usesImageSize) and through their new data what they feed.
     glm::ivec2 imageSize() const { return imageSize_; }
     void setImageSize(glm::ivec2 size);
+    /// Invalidates every processor whose result depends on the image size.
+    void invalidateImageSized();
 
     void addObserver(NetworkObserver* o);
     void removeObserver(NetworkObserver* o);

@@ -93,6 +93,11 @@ public:
     /// data changes: a Raycaster without shadows leaves its shadow-map producer idle. A
     /// property change that makes an inport used must invalidate the processor.
     virtual bool usesInport(const InportBase&) const { return true; }
+    /// Whether process() reads ProcessContext::imageSize. A change of the image size (the
+    /// network's, or the evaluator's interactive scale) re-runs only these and what their
+    /// new data reaches: a volume-side processor (gradients, shadow volume, histograms)
+    /// answers false and keeps its result. Default true, the safe answer for a plugin.
+    virtual bool usesImageSize() const { return true; }
 
     /// GL resources. initialize() runs once before the first process(), with a current context.
     virtual void initialize(ProcessContext&) {}

@@ -27,6 +27,7 @@ class ColorBleeding : public Processor {
 public:
     ColorBleeding();
     void process(ProcessContext& ctx) override;
+    bool usesImageSize() const override { return false; }
 
     Inport<LocalHistogramData> histograms{"histograms", "clustered local histograms"};
     Inport<TransferFunction> tf{"tf", "transfer function"};

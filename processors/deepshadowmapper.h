@@ -45,6 +45,7 @@ class DeepShadowMapper : public Processor {
 public:
     DeepShadowMapper();
     void process(ProcessContext& ctx) override;
+    bool usesImageSize() const override { return false; }
 
     Inport<Volume> volume{"volume", "the volume"};
     Inport<TransferFunction> tf{"tf", "transfer function"};

@@ -44,6 +44,7 @@ class LocalHistograms : public Processor {
 public:
     LocalHistograms();
     void process(ProcessContext& ctx) override;
+    bool usesImageSize() const override { return false; }
     LocalHistogramParams params() const;
 
     Inport<Volume> volume{"volume", "the volume"};

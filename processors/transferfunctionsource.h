@@ -17,6 +17,7 @@ class TransferFunctionSource : public Processor {
 public:
     TransferFunctionSource();
     void process(ProcessContext& ctx) override;
+    bool usesImageSize() const override { return false; }
 
     Outport<TransferFunction> tf{"tf", "the transfer function"};
     TransferFunctionProperty keys;

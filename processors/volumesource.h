@@ -21,6 +21,7 @@ class VolumeSource : public Processor {
 public:
     VolumeSource();
     void process(ProcessContext& ctx) override;
+    bool usesImageSize() const override { return false; }
 
     Outport<Volume> volume{"volume", "the loaded or generated volume"};
     FileProperty file;

@@ -7,6 +7,7 @@
 #include "apps/editor/canvas.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -91,6 +92,7 @@ void RenderController::detach() {
 
 void RenderController::attach() {
     evaluator_ = std::make_unique<Evaluator>(doc_.network(), gl_, shaders_);
+    if (interacting_ && adaptiveOn_) evaluator_->setImageScale(adaptive_.scale());
     evaluator_->setProgressCallback([this](const Processor& p, double fraction) {
         emit progress(QString::fromStdString(p.name()), fraction);
     });
@@ -159,6 +161,32 @@ std::string RenderController::cameraPath() const {
 
 void RenderController::requestRender() { timer_.start(); }
 
+void RenderController::setAdaptiveResolution(bool on) {
+    adaptiveOn_ = on;
+    if (!on && evaluator_ && evaluator_->imageScale() != 1.0) {
+        evaluator_->setImageScale(1.0);
+        requestRender();
+    }
+}
+
+void RenderController::setInteractiveBudget(double ms, double minScale) {
+    adaptive_ = AdaptiveResolution(ms, minScale);
+}
+
+void RenderController::beginInteraction() {
+    interacting_ = true;
+    if (adaptiveOn_ && evaluator_) evaluator_->setImageScale(adaptive_.scale());
+}
+
+void RenderController::endInteraction() {
+    if (!interacting_) return;
+    interacting_ = false;
+    if (evaluator_ && evaluator_->imageScale() != 1.0) {
+        evaluator_->setImageScale(1.0);
+        requestRender();  // the final frame, full size
+    }
+}
+
 void RenderController::renderNow() {
     timer_.stop();
     if (!evaluator_) return;
@@ -173,8 +201,16 @@ void RenderController::renderNow() {
     EvaluationReport report;
     try {
         if (gl_) gl_->makeCurrent();
+        const auto start = std::chrono::steady_clock::now();
+        renderedScale_ = evaluator_->imageScale();
         report = evaluator_->evaluate({p});
         ++renders_;
+        if (interacting_ && adaptiveOn_) {
+            // The next interactive frame's scale, from what this one cost.
+            const double ms = std::chrono::duration<double, std::milli>(
+                                  std::chrono::steady_clock::now() - start).count();
+            evaluator_->setImageScale(adaptive_.update(ms));
+        }
         auto* out = asImagePort(dynamic_cast<OutportBase*>(&doc_.network().findPort(port())));
         auto rt = out ? out->data() : nullptr;
         image_ = rt ? toQImage(rt->readImage()) : QImage();
@@ -227,6 +263,9 @@ Canvas::Canvas(EditorDocument& doc, RenderController& renderer, QWidget* parent)
     setFocusPolicy(Qt::ClickFocus);
     setToolTip(tr("Left drag: rotate · Right or Shift+left drag: pan · Wheel: zoom"));
     connect(&renderer_, &RenderController::rendered, this, &Canvas::setImage);
+    wheelEnd_.setSingleShot(true);
+    wheelEnd_.setInterval(300);
+    connect(&wheelEnd_, &QTimer::timeout, &renderer_, &RenderController::endInteraction);
 }
 
 void Canvas::setImage(const QImage& image) {
@@ -270,6 +309,7 @@ void Canvas::mousePressEvent(QMouseEvent* e) {
     last_ = e->position().toPoint();
     // One drag is one undo step.
     doc_.breakMerge();
+    if (drag_ != Drag::None) renderer_.beginInteraction();
 }
 
 void Canvas::mouseMoveEvent(QMouseEvent* e) {
@@ -280,11 +320,20 @@ void Canvas::mouseMoveEvent(QMouseEvent* e) {
     if (!delta.isNull()) applyCamera(drag_, delta, 0.0);
 }
 
-void Canvas::mouseReleaseEvent(QMouseEvent*) { drag_ = Drag::None; }
+void Canvas::mouseReleaseEvent(QMouseEvent*) {
+    if (drag_ != Drag::None) renderer_.endInteraction();
+    drag_ = Drag::None;
+}
 
 void Canvas::wheelEvent(QWheelEvent* e) {
     double steps = e->angleDelta().y() / 120.0;
-    if (steps != 0.0) applyCamera(Drag::None, {}, steps);
+    if (steps != 0.0) {
+        if (drag_ == Drag::None) {
+            renderer_.beginInteraction();
+            wheelEnd_.start();
+        }
+        applyCamera(Drag::None, {}, steps);
+    }
     e->accept();
 }
 

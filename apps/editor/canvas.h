@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <QWidget>
 
+#include "core/adaptiveresolution.h"
 #include "core/evaluator.h"
 
 namespace lucent {
@@ -51,6 +52,18 @@ public:
     /// Why there is no image ("" when there is one or no port at all).
     const QString& statusText() const { return status_; }
 
+    /// Interactive quality (core/adaptiveresolution.h): between beginInteraction() and
+    /// endInteraction() (a camera drag), frames render at the scale that keeps them within
+    /// the budget; the end renders the full-size frame. Off: every frame is full size.
+    void setAdaptiveResolution(bool on);
+    bool adaptiveResolution() const { return adaptiveOn_; }
+    void setInteractiveBudget(double ms, double minScale = 0.25);
+    void beginInteraction();
+    void endInteraction();
+    bool interacting() const { return interacting_; }
+    /// The scale the last frame rendered at (1: full size).
+    double imageScale() const { return renderedScale_; }
+
 public slots:
     /// Coalesces requests: one evaluation after the current events are handled.
     void requestRender();
@@ -84,6 +97,10 @@ private:
     QTimer timer_;
     int renders_ = 0;
     std::vector<std::string> lastErrors_;
+    AdaptiveResolution adaptive_;
+    bool adaptiveOn_ = true;
+    bool interacting_ = false;
+    double renderedScale_ = 1.0;
 };
 
 /// Shows the controller's image (aspect kept) and turns mouse input into camera edits:
@@ -107,6 +124,7 @@ protected:
     void wheelEvent(QWheelEvent* e) override;
 
 private:
+    QTimer wheelEnd_;  // a pause in wheel zooming ends its interaction
     enum class Drag { None, Rotate, Pan };
     void applyCamera(Drag mode, QPoint delta, double zoomSteps);
 

@@ -187,6 +187,11 @@ void MainWindow::buildMenus() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(tr("&Fit Graph"), QKeySequence(Qt::CTRL | Qt::Key_0), this, [this] { view_->fitAll(); });
     view->addAction(tr("&Clear Log"), this, [this] { log_->clear(); });
+    // Interactive quality: smaller frames while the camera moves, the full one when it stops.
+    QAction* adaptive = view->addAction(tr("&Adaptive Resolution While Moving"));
+    adaptive->setCheckable(true);
+    adaptive->setChecked(renderer_->adaptiveResolution());
+    connect(adaptive, &QAction::toggled, renderer_, &RenderController::setAdaptiveResolution);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About"), this, [this] {
@@ -323,6 +328,8 @@ void MainWindow::showReport(const EvaluationReport& report) {
     for (auto& r : report.runs)
         if (r.ran) parts << QStringLiteral("%1 %2").arg(qstr(r.processor->name())).arg(r.cpuMs, 0, 'f', 1);
     QString text = tr("frame %1 ms").arg(report.wallMs, 0, 'f', 1);
+    if (renderer_->imageScale() != 1.0 || renderer_->interacting())
+        text += tr(" at %1 %").arg(int(renderer_->imageScale() * 100.0 + 0.5));
     if (!parts.isEmpty()) text += QStringLiteral("  \u00b7  ") + parts.join(QStringLiteral(" \u00b7 ")) + " ms";
     if (!report.ok()) text += tr("  \u00b7  %1 error(s)").arg(report.errors.size());
     frameLabel_->setText(text);

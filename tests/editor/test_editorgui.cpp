@@ -87,6 +87,47 @@ private slots:
         QVERIFY(glm::length(cam.get().eye - cam.get().center) < dist);
     }
 
+    // Interactive quality: while the camera is dragged, frames shrink to stay within the
+    // budget (here 1 ms: the smallest scale); the release renders the full-size frame. The
+    // network's image size, which is saved, never changes; the gradients are not recomputed.
+    void draggingRendersSmallerFramesThenTheFullOne() {
+        RenderController& r = window_->renderer();
+        auto& net = window_->document().network();
+        r.setInteractiveBudget(1.0, 0.25);
+        auto* canvas = window_->findChild<Canvas*>();
+        QPoint c = canvas->rect().center();
+        QTest::mousePress(canvas, Qt::LeftButton, {}, c);
+        QVERIFY(r.interacting());
+        QTest::mouseMove(canvas, c + QPoint(30, 0));
+        r.renderNow();  // full size: the first frame measures the cost
+        QTest::mouseMove(canvas, c + QPoint(60, 0));
+        r.renderNow();
+        QCOMPARE(r.image().size(), QSize(128, 128));
+        QCOMPARE(r.imageScale(), 0.25);
+        QVERIFY(r.lastReport().ok());
+        QVERIFY(r.image().pixelColor(64, 64) != r.image().pixelColor(2, 2));  // still the head
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, c + QPoint(60, 0));
+        QVERIFY(!r.interacting());
+        r.renderNow();
+        QCOMPARE(r.image().size(), QSize(512, 512));
+        QCOMPARE(r.imageScale(), 1.0);
+        QCOMPARE(net.imageSize(), glm::ivec2(512, 512));
+        const ProcessorRun* source = r.lastReport().find("source");
+        QVERIFY(source && !source->ran);
+
+        // Off: every frame of a drag is full size.
+        r.setAdaptiveResolution(false);
+        QTest::mousePress(canvas, Qt::LeftButton, {}, c);
+        QTest::mouseMove(canvas, c + QPoint(30, 0));
+        r.renderNow();
+        QTest::mouseMove(canvas, c + QPoint(60, 0));
+        r.renderNow();
+        QCOMPARE(r.image().size(), QSize(512, 512));
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, c + QPoint(60, 0));
+        r.setAdaptiveResolution(true);
+        r.setInteractiveBudget(100.0);
+    }
+
     void draggingBetweenPortsConnects() {
         auto& doc = window_->document();
         QVERIFY(doc.disconnectPorts("raycaster.image", "writer.image"));

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/properties.h"
 #include "core/evaluator.h"
@@ -167,6 +169,39 @@ TEST(EvaluatorTest, RerunsOnlyWhatAChangeInvalidates) {
     EXPECT_EQ(c.sink->received, 7.0);
 }
 
+// The editor's interactive quality: frames at a fraction of the image size, the network
+// untouched; only what uses the image size runs again (the source keeps its result).
+TEST(EvaluatorTest, ImageScaleRerunsOnlyWhatUsesTheImageSize) {
+    Chain c;
+    c.net.setImageSize({512, 256});
+    Evaluator ev(c.net, nullptr, nullptr);
+    ev.evaluate();
+    EXPECT_EQ(c.add1->lastSize, glm::ivec2(512, 256));
+    runLog().clear();
+    ev.setImageScale(0.5);
+    EXPECT_EQ(ev.imageSize(), glm::ivec2(256, 128));
+    ev.evaluate();
+    EXPECT_EQ(runLog(), (std::vector<std::string>{"add", "sink"}));
+    EXPECT_EQ(c.add1->lastSize, glm::ivec2(256, 128));
+    EXPECT_EQ(c.net.imageSize(), glm::ivec2(512, 256)) << "nothing to save changed";
+    runLog().clear();
+    ev.setImageScale(0.5);
+    ev.evaluate();
+    EXPECT_TRUE(runLog().empty()) << "the same scale changes nothing";
+    ev.setImageScale(1.0 / 1024.0);
+    EXPECT_EQ(ev.imageSize(), glm::ivec2(1, 1)) << "never below one pixel";
+    for (double bad : {0.0, -0.5, 1.5, std::nan("")})
+        EXPECT_THROW(ev.setImageScale(bad), ValueError) << bad;
+    ev.setImageScale(1.0);
+    ev.evaluate();
+    EXPECT_EQ(c.add1->lastSize, glm::ivec2(512, 256));
+    // The network's own size change, likewise.
+    runLog().clear();
+    c.net.setImageSize({64, 64});
+    ev.evaluate();
+    EXPECT_EQ(runLog(), (std::vector<std::string>{"add", "sink"}));
+}
+
 TEST(EvaluatorTest, LinkedPropertyChangeRerunsBothEnds) {
     Chain c;
     c.net.link(c.src->camera, c.add1->camera);
@@ -236,7 +271,8 @@ TEST(EvaluatorTest, UnchangedOutputsDoNotRerunDownstream) {
     Evaluator ev(net, nullptr, nullptr);
     ev.evaluate();
     runLog().clear();
-    net.setImageSize({64, 64});  // invalidates everything
+    s.invalidate(InvalidationLevel::InvalidResult);
+    k.invalidate(InvalidationLevel::InvalidResult);
     ev.evaluate();
     EXPECT_EQ(runLog(), (std::vector<std::string>{"s", "k"}));  // k is itself invalid
     runLog().clear();

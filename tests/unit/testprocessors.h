@@ -47,6 +47,7 @@ public:
         addProperty(camera);
         addProperty(mode);
     }
+    bool usesImageSize() const override { return false; }
     void process(ProcessContext&) override {
         runLog().push_back(name());
         if (value.get() < 0.0f) throw std::runtime_error("negative values are refused");
@@ -72,6 +73,7 @@ public:
     void process(ProcessContext& ctx) override {
         runLog().push_back(name());
         lastLevel = ctx.level;
+        lastSize = ctx.imageSize;
         double s = offset.get() + a.data()->value;
         if (b.hasData()) s += b.data()->value;
         sum.setData(std::make_shared<Number>(Number{s}));
@@ -83,6 +85,7 @@ public:
                          InvalidationLevel::InvalidParameters};
     CameraProperty camera{"camera", "Camera", "a camera to link", Camera{}};
     InvalidationLevel lastLevel = InvalidationLevel::Valid;
+    glm::ivec2 lastSize{0};
 };
 
 class NumberSink : public Processor {
