@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/gl/gltexture.h"
+#include "core/gl/glprogram.h"
 #include "core/reference/referencefield.h"
 #include "core/scene.h"
 #include "core/transferfunction.h"
@@ -61,6 +63,35 @@ std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const Transf
         occupied[k] = seen || iso ? 1 : 0;
     }
     return occupied;
+}
+
+OccupancyCache::OccupancyCache() = default;
+OccupancyCache::~OccupancyCache() = default;
+
+void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
+                            double isoValue) {
+    if (!ranges_ || volume_.lock() != volume) {
+        ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*volume));
+        volume_ = volume;
+        texture_.reset();
+    }
+    if (texture_ && keys_ == tf.keys() && iso_ == isoValue) return;
+    keys_ = tf.keys();
+    iso_ = isoValue;
+    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue);
+    if (!texture_) {
+        texture_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
+                                               occupied.data());
+        texture_->setFilter(GL_NEAREST, GL_NEAREST);
+    } else {
+        texture_->upload(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
+    }
+}
+
+void OccupancyCache::bind(Program& program) const {
+    if (!texture_) return;
+    program.setUniform("brickSize", float(ranges_->brickSize));
+    texture_->bind(15);
 }
 
 }  // namespace lucent

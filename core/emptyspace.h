@@ -3,14 +3,18 @@
 // transfer-function coordinates its samples can take, and per transfer function which bricks
 // hold anything visible. A ray caster jumps over the others without changing a pixel.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "core/transferfunction.h"
+
 namespace lucent {
 
+class Program;
+class Texture3D;
 class Volume;
-class TransferFunction;
 
 /// The TF-coordinate range of every brick of `brickSize`^3 voxels, with a one-voxel apron
 /// on each side: a trilinear sample anywhere in brick b reads only voxels of b and its apron,
@@ -30,5 +34,28 @@ BrickRanges computeBrickRanges(const Volume& volume, int brickSize = 8);
 /// in transparent space.
 std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const TransferFunction& tf,
                                          double isoValue = -1.0, double margin = 1e-4);
+
+/// What a processor that skips empty space keeps (lib/emptyspace.glsl, define SKIP_EMPTY):
+/// the brick ranges of its volume (made once per volume) and the R8 occupancy texture (re-made
+/// only when the transfer function's keys or the iso value change: a camera or light move
+/// re-uses it). Needs a current GL context.
+class OccupancyCache {
+public:
+    OccupancyCache();
+    ~OccupancyCache();
+    /// Brings the occupancy up to date for this volume, transfer function and iso value.
+    void update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
+                double isoValue = -1.0);
+    /// Binds the occupancy to unit 15 and sets `brickSize`, as lib/emptyspace.glsl reads them.
+    void bind(Program& program) const;
+    bool ready() const { return texture_ != nullptr; }
+
+private:
+    std::weak_ptr<const Volume> volume_;
+    std::unique_ptr<BrickRanges> ranges_;
+    std::shared_ptr<Texture3D> texture_;
+    std::vector<TFKey> keys_;
+    double iso_ = -1.0;
+};
 
 }  // namespace lucent

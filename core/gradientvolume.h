@@ -13,11 +13,15 @@ namespace lucent {
 
 struct GradientVolume {
     /// One texel per voxel. RGBA16F or RGBA32F: xyz = gradient of the transfer-function
-    /// coordinate in voxel units (docs/shading-model.md), w = its length. RGBA8_SNORM
-    /// (`packed`): xyz = v = (g / |g|) sqrt(min(|g| / kPackedScale, 1)), w = |v|; a shader
-    /// decodes g = v |v| kPackedScale.
+    /// coordinate in voxel units (docs/shading-model.md), w = the volume texture's own value
+    /// at the voxel, so that one trilinear fetch gives a sample's value and its gradient
+    /// (`carriesValue`). RGBA8_SNORM (`packed`): xyz = v = (g / |g|) sqrt(min(|g| /
+    /// kPackedScale, 1)), w = |v|; a shader decodes g = v |v| kPackedScale.
     std::shared_ptr<Texture3D> texture;
     bool packed = false;
+    /// w holds the volume's value exactly enough to classify with: float32 texels, or
+    /// float16 texels of an 8-bit volume (within 2^-11, an eighth of an 8-bit step).
+    bool carriesValue = false;
     static constexpr float kPackedScale = 2.0f;
     glm::ivec3 dims{0};
     std::string method;  // the filter that computed it ("central", "sobel", ...)

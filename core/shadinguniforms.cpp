@@ -19,6 +19,12 @@ void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 di
     program.setUniform("gradientToWorld", glm::inverse(glm::transpose(m)) * dimsScale);
 }
 
+void addShadingDefines(std::map<std::string, std::string>& defines, const Light& light,
+                       const Camera& camera) {
+    defines["LIGHT_DIRECTIONAL"] = light.type == Light::Type::Directional ? "1" : "0";
+    defines["CAMERA_ORTHOGRAPHIC"] = camera.projection == Camera::Projection::Orthographic ? "1" : "0";
+}
+
 void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial& material,
                         const Camera& cam) {
     program.setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);

@@ -2,6 +2,9 @@
 // The C++ side of shaders/lib/gradients.glsl, shading.glsl, shadowrays.glsl and
 // lightspace.glsl: every raycaster that includes them (the built-in Raycaster, plugins) and
 // every shadow processor sets their uniforms through these.
+#include <map>
+#include <string>
+
 #include <glm/glm.hpp>
 
 namespace lucent {
@@ -22,6 +25,11 @@ struct ShadingMaterial {
 /// voxelStep, textureToWorld and gradientToWorld = M^-T diag(dims), which takes a voxel-unit
 /// gradient to world space (docs/shading-model.md).
 void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 dims);
+/// LIGHT_DIRECTIONAL and CAMERA_ORTHOGRAPHIC (0 or 1) for lib/shading.glsl: the light's and
+/// the camera's kind compiled in, so no sample pays for the other kind's code (llvmpipe runs
+/// both sides of a branch on a uniform). Without them the shader reads the uniforms.
+void addShadingDefines(std::map<std::string, std::string>& defines, const Light& light,
+                       const Camera& camera);
 /// The light, the material and the view of lib/shading.glsl.
 void setShadingUniforms(Program& program, const Light& light, const ShadingMaterial& material,
                         const Camera& camera);

@@ -17,11 +17,16 @@ GradientPrecompute::GradientPrecompute()
               {"float32", "32-bit float (16 bytes per voxel)"},
               {"snorm8", "8-bit direction and square-root length (4 bytes per voxel)"}},
              "float16",
-             InvalidationLevel::InvalidResult) {
+             InvalidationLevel::InvalidResult),
+      carryValue("carryValue", "Carry value",
+                 "Let shaded samples read the volume's value from the gradient texels (one "
+                 "fetch instead of two) where they hold it exactly enough",
+                 true, InvalidationLevel::InvalidResult) {
     addPort(volume);
     addPort(gradients);
     addProperty(method);
     addProperty(format);
+    addProperty(carryValue);
     method.setQualityKnob();
     format.setQualityKnob();
 }
@@ -40,6 +45,8 @@ void GradientPrecompute::process(ProcessContext& ctx) {
     out->dims = vol->dims();
     out->method = method.get();
     out->packed = packed;
+    out->carriesValue =
+        carryValue.get() && !packed && (f == "float32" || vol->type() == VoxelType::UInt8);
     program->setUniform("packedScale", GradientVolume::kPackedScale);
     out->texture = std::make_shared<Texture3D>(vol->dims(), internal, GL_RGBA, GL_FLOAT, nullptr);
 

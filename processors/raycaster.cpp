@@ -148,6 +148,7 @@ std::map<std::string, std::string> Raycaster::shaderDefines() const {
     d["SHADE_AMBIENT"] = ambient.get() ? "1" : "0";
     d["SHADE_DIFFUSE"] = diffuse.get() ? "1" : "0";
     d["SHADE_SPECULAR"] = specular.get() && ks.get() > 0.0f ? "1" : "0";
+    addShadingDefines(d, light.get(), camera.get());
     if (shadows.get() != "none") d["SHADOW_MODE"] = shadowModeDefine(shadows.get());
     if (shading.get() == "colorBleeding") d["COLOR_BLEEDING"] = "1";
     return d;
@@ -224,6 +225,9 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
         defines["GRADIENT_PACKED"] = "1";
         defines["GRADIENT_PACKED_SCALE"] = "float(" + formatFloat(GradientVolume::kPackedScale) + ")";
     }
+    // Shaded samples read value and gradient with one fetch where the texels hold both.
+    if (in.gradients && in.gradients->carriesValue && defines.count("SHADING"))
+        defines["GRADIENT_CARRIES_VALUE"] = "1";
     return defines;
 }
 
@@ -237,7 +241,7 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
     program.setUniform("background", background.get());
     program.setUniform("textureToClip", frame.textureToClip());
     program.setUniform("volumeToTF", volumeTextureToTF(vol));
-    if (ranges_) program.setUniform("brickSize", float(ranges_->brickSize));
+    if (emptySpaceSkipping.get() && skippingAllowed()) occupancy_.bind(program);
     if (needsGradients()) {
         setGradientUniforms(program, frame, vol.dims());
         program.setUniform("tfTexelSize", 1.0f / float(TransferFunction::kTableSize));
@@ -272,7 +276,6 @@ void Raycaster::bindInputs(const Inputs& in) const {
     in.exit->color().bind(1);
     in.volume->texture().bind(2);
     in.tf->texture().bind(3);
-    if (occupancy_ && emptySpaceSkipping.get() && skippingAllowed()) occupancy_->bind(15);
     if (in.gradients) in.gradients->texture->bind(4);
     if (in.shadowMap) in.shadowMap->depth->bind(5);
     if (in.deepShadowMap) in.deepShadowMap->points->bind(5);
@@ -280,24 +283,7 @@ void Raycaster::bindInputs(const Inputs& in) const {
 }
 
 void Raycaster::updateOccupancy(const Inputs& in) {
-    if (!emptySpaceSkipping.get() || !skippingAllowed()) return;
-    if (!ranges_ || rangesVolume_.lock() != in.volume) {
-        ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*in.volume));
-        rangesVolume_ = in.volume;
-        occupancy_.reset();
-    }
-    const double iso = skipIsoValue();
-    if (occupancy_ && occupancyKeys_ == in.tf->keys() && occupancyIso_ == iso) return;
-    occupancyKeys_ = in.tf->keys();
-    occupancyIso_ = iso;
-    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, *in.tf, iso);
-    if (!occupancy_) {
-        occupancy_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
-                                                 occupied.data());
-        occupancy_->setFilter(GL_NEAREST, GL_NEAREST);
-    } else {
-        occupancy_->upload(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
-    }
+    if (emptySpaceSkipping.get() && skippingAllowed()) occupancy_.update(in.volume, *in.tf, skipIsoValue());
 }
 
 void Raycaster::resetSampleCounter() {

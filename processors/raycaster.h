@@ -141,17 +141,11 @@ protected:
     virtual double skipIsoValue() const { return -1.0; }
     virtual bool skippingAllowed() const { return true; }
     /// Makes the occupancy of the bricks for this frame's volume and transfer function
-    /// (brick ranges cached per volume; the occupancy re-made only when the TF keys or the
-    /// iso value change), bound to unit 15 by bindInputs.
+    /// (OccupancyCache: a camera move re-uses it), bound to unit 15 by setUniforms.
     void updateOccupancy(const Inputs& in);
 
     std::unique_ptr<Buffer> sampleCounter_;
-    std::weak_ptr<const Volume> rangesVolume_;
-    std::unique_ptr<BrickRanges> ranges_;
-    std::shared_ptr<Texture3D> occupancy_;
-    /// What occupancy_ was made from: a camera move re-uses it.
-    std::vector<TFKey> occupancyKeys_;
-    double occupancyIso_ = -1.0;
+    OccupancyCache occupancy_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
 };

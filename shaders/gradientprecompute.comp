@@ -25,6 +25,8 @@ void main() {
     vec4 t = len > 0.0 ? vec4(g / len * w, w) : vec4(0.0);
     imageStore(gradientImage, v, t);
 #else
-    imageStore(gradientImage, v, vec4(g, length(g)));
+    // w: the volume texture's value at the voxel, so that a raycaster reads value and
+    // gradient with one trilinear fetch (core/gradientvolume.h).
+    imageStore(gradientImage, v, vec4(g, texelFetch(volume, v, 0).r));
 #endif
 }

@@ -6,6 +6,8 @@
 //   GRADIENT_PACKED      its texels are RGBA8_SNORM directions scaled by sqrt length
 //                        (GRADIENT_PACKED_SCALE: GradientVolume::kPackedScale)
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
+//   GRADIENT_CARRIES_VALUE  1: the gradient texels' w is the volume's value: a shaded
+//                        sample reads value and gradient with one fetch
 //   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
 //   SHADOW_MODE          SHADOW_NONE .. SHADOW_VOLUME (lib/shadows.glsl), with SHADING only
 //   COLOR_BLEEDING       1: shade with lib/colorbleeding.glsl (environment color, occlusion)
@@ -41,6 +43,9 @@ layout(binding = 3) uniform sampler1D transferFunction;
 #endif
 #ifndef GRADIENT_FROM_ALPHA
 #define GRADIENT_FROM_ALPHA 0
+#endif
+#ifndef GRADIENT_CARRIES_VALUE
+#define GRADIENT_CARRIES_VALUE 0
 #endif
 #ifndef RAY_TRACING
 #define RAY_TRACING 0
@@ -174,14 +179,15 @@ void countSamples(uint n) {
 #endif
 
 #if SHADING || RAY_SPAWN
-// The gradient at p in voxel units (precomputed, or estimated by GRADIENT_METHOD).
-vec3 gradientAt(vec3 p, float intensity) {
 #if GRADIENT_PRECOMPUTED
+// The gradient in voxel units from a texel of the precomputed gradients at a sample with TF
+// coordinate `intensity`.
+vec3 precomputedGradient(vec4 texel, float intensity) {
 #ifdef GRADIENT_PACKED
-    vec3 v = texture(gradientVolume, p).xyz;
+    vec3 v = texel.xyz;
     vec3 g = v * (length(v) * GRADIENT_PACKED_SCALE);  // core/gradientvolume.h
 #else
-    vec3 g = texture(gradientVolume, p).xyz;
+    vec3 g = texel.xyz;
 #endif
 #if GRADIENT_FROM_ALPHA
     // Chain rule: grad a(s) = a'(s) grad s, a' from the lookup table.
@@ -190,6 +196,13 @@ vec3 gradientAt(vec3 p, float intensity) {
     g *= da;
 #endif
     return g;
+}
+#endif
+
+// The gradient at p in voxel units (precomputed, or estimated by GRADIENT_METHOD).
+vec3 gradientAt(vec3 p, float intensity) {
+#if GRADIENT_PRECOMPUTED
+    return precomputedGradient(texture(gradientVolume, p), intensity);
 #else
     return computeGradient(p);
 #endif
@@ -197,9 +210,9 @@ vec3 gradientAt(vec3 p, float intensity) {
 #endif
 
 #if SHADING
-vec3 shade(vec3 c, vec3 p, float intensity) {
-    vec3 g = gradientAt(p, intensity);
-    vec3 x = (textureToWorld * vec4(p, 1.0)).xyz;
+// c: the classified color of the sample at texture position p, world position x; g: its
+// gradient in voxel units.
+vec3 shade(vec3 c, vec3 p, vec3 x, vec3 g) {
 #if SHADOW_MODE != SHADOW_NONE
     // Shadowed samples keep their ambient term: skip the visibility where no light arrives
     // anyway (zero gradient, ambient only).
@@ -353,6 +366,11 @@ void main() {
     vec4 acc = vec4(0.0);
     bool hit = false;
     int taken = n;
+#if SHADING
+    // World positions along the ray (textureToWorld is affine): one multiply-add a sample.
+    vec3 worldStart = (textureToWorld * vec4(start, 1.0)).xyz;
+    vec3 worldDir = mat3(textureToWorld) * dir;
+#endif
     int skipped = 0;  // samples jumped over (SKIP_EMPTY)
 #if RAY_SPAWN
     bool spawned = false;
@@ -386,7 +404,13 @@ void main() {
             }
         }
 #endif
+#if GRADIENT_CARRIES_VALUE
+        // One fetch for the value and the gradient (core/gradientvolume.h).
+        vec4 texel = texture(gradientVolume, p);
+        float intensity = texel.w * volumeToTF.x + volumeToTF.y;
+#else
         float intensity = sampleIntensity(volume, p);
+#endif
         vec4 c = classify(transferFunction, intensity);
 #if RAY_SPAWN
         // Only note the hit here: its refinement and the secondary rays come after the
@@ -414,8 +438,10 @@ void main() {
 #endif
                 hit = true;
             }
-#if SHADING
-            c.rgb = shade(c.rgb, p, intensity);
+#if SHADING && GRADIENT_CARRIES_VALUE
+            c.rgb = shade(c.rgb, p, worldStart + worldDir * s, precomputedGradient(texel, intensity));
+#elif SHADING
+            c.rgb = shade(c.rgb, p, worldStart + worldDir * s, gradientAt(p, intensity));
 #endif
             compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
             if (acc.a >= ertThreshold) {

@@ -78,6 +78,7 @@ std::map<std::string, std::string> AnisotropicRaycaster::shaderDefines() const {
     if (gradientSource.get() == "alpha") d["GRADIENT_FROM_ALPHA"] = "1";
     d["FIBER_SOURCE"] =
         fiberSource.get() == "gradientTangent" ? "FIBER_GRADIENT_TANGENT" : "FIBER_AXIS";
+    addShadingDefines(d, light.get(), camera.get());
     return d;
 }
 

@@ -28,6 +28,19 @@ uniform vec3 viewDirection;     // orthographic cameras: the direction rays trav
 
 const float ZERO_GRADIENT = 1e-6;
 
+// The light's and the camera's kind: compile-time where the raycaster defines them
+// (core/shadinguniforms.h addShadingDefines), else from the uniforms.
+#ifdef LIGHT_DIRECTIONAL
+const bool shadePointLight = LIGHT_DIRECTIONAL == 0;
+#else
+#define shadePointLight (lightType == 0)
+#endif
+#ifdef CAMERA_ORTHOGRAPHIC
+const bool shadeOrthographic = CAMERA_ORTHOGRAPHIC != 0;
+#else
+#define shadeOrthographic (cameraOrthographic != 0)
+#endif
+
 // x^s with x^0 = 1 for every x, including 0 (pow(0, 0) is undefined in GLSL).
 float safePow(float x, float s) { return s == 0.0 ? 1.0 : pow(max(x, 0.0), s); }
 
@@ -46,15 +59,15 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
 #ifdef SHADE_VIEW_VECTOR
     s.V = SHADE_VIEW_VECTOR;  // the ray tracer's rays: the way back along the ray
 #else
-    s.V = cameraOrthographic != 0 ? -viewDirection : normalize(eyePosition - x);
+    s.V = shadeOrthographic ? -viewDirection : normalize(eyePosition - x);
 #endif
     s.N = -normalize(gradWorld);
     if (dot(s.N, s.V) < 0.0) s.N = -s.N;  // two-sided: boundaries are lit from either side
-    vec3 toLight = lightType == 0 ? lightPosition - x : lightPosition;
+    vec3 toLight = shadePointLight ? lightPosition - x : lightPosition;
     float toLightLength = length(toLight);
     s.L = toLightLength > 1e-12 ? toLight / toLightLength : s.N;  // light at the sample
     s.att = 1.0;
-    if (lightType == 0) {
+    if (shadePointLight) {
         float d = toLightLength;
         // Clamped as in the reference: a light with no constant term sitting on a sample.
         s.att = 1.0 / max(lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d,

@@ -157,6 +157,68 @@ TEST(ShadingTest, PackedGradientsShadeLikeFloatOnes) {
     EXPECT_TRUE(pre.gradients.data()->packed);
 }
 
+// The gradient texels' w is the volume's own value (float32, or float16 of an 8-bit volume):
+// a shaded sample reads value and gradient with one fetch. w holds the voxels exactly
+// (float32) or to 2^-11 (float16: an eighth of an 8-bit step). A float volume gives the same
+// image either way; an 8-bit one differs by llvmpipe's interpolation of R8 texels, coarser
+// than that of float texels (measured RMSE 0.0024 on this scene).
+TEST(ShadingTest, GradientTexelsCarryTheValueForOneFetchPerSample) {
+    PrecomputedScene ps;
+    Scene& s = ps.s;
+    GradientPrecompute& pre = ps.pre;
+    auto& src = static_cast<VolumeSource&>(*s.source);
+    s.rc->gradient.set("precomputed");
+    pre.method.set("central");
+    auto rmseTo = [&](const Image& other) {
+        double sq = 0.0;
+        for (std::size_t i = 0; i < other.pixels.size(); ++i) {
+            EXPECT_TRUE(std::isfinite(s.grab->image.pixels[i]));
+            sq += std::pow(other.pixels[i] - s.grab->image.pixels[i], 2.0);
+        }
+        return std::sqrt(sq / double(other.pixels.size()));
+    };
+    struct Case {
+        const char* voxelType;
+        const char* format;
+        double imageBound;  // one fetch against two
+        double valueBound;  // w against the voxel's texture value
+    };
+    for (const Case& c : {Case{"float32", "float32", 1e-5, 1e-7}, Case{"uint8", "float32", 4e-3, 1e-7},
+                          Case{"uint8", "float16", 4e-3, 5e-4}}) {
+        src.voxelType.set(c.voxelType);
+        pre.format.set(c.format);
+        pre.carryValue.set(false);
+        s.run();
+        EXPECT_FALSE(pre.gradients.data()->carriesValue);
+        Image twoFetches = s.grab->image;
+        pre.carryValue.set(true);
+        s.run();
+        ASSERT_TRUE(pre.gradients.data()->carriesValue) << c.voxelType << " " << c.format;
+        double rmse = rmseTo(twoFetches);
+        std::printf("  %s volume, %s gradients, one fetch against two: rmse %.3g\n", c.voxelType,
+                    c.format, rmse);
+        EXPECT_LT(rmse, c.imageBound) << c.voxelType << " " << c.format;
+
+        const Volume& vol = *src.volume.data();
+        auto texels = pre.gradients.data()->texture->readFloats(4);
+        const glm::ivec3 d = vol.dims();
+        const double scale = vol.type() == VoxelType::UInt8 ? 1.0 / 255.0 : 1.0;
+        double worst = 0.0;
+        for (int k = 0; k < d.z; ++k)
+            for (int j = 0; j < d.y; ++j)
+                for (int i = 0; i < d.x; ++i) {
+                    std::size_t at = (std::size_t(k) * d.y + j) * d.x + i;
+                    worst = std::max(worst, std::abs(texels[4 * at + 3] - vol.voxel(i, j, k) * scale));
+                }
+        EXPECT_LE(worst, c.valueBound) << c.voxelType << " " << c.format;
+    }
+    // A 16-bit volume's values need more than float16 holds: the volume is fetched too.
+    src.voxelType.set("uint16");
+    pre.format.set("float16");
+    s.run();
+    EXPECT_FALSE(pre.gradients.data()->carriesValue);
+}
+
 TEST(ShadingTest, PrecomputedGradientsMatchOnTheFlyAndAreReusedAcrossCameraMoves) {
     PrecomputedScene ps;
     Scene& s = ps.s;
