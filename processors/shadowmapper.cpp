@@ -1,5 +1,7 @@
 #include "processors/shadowmapper.h"
 
+#include <map>
+
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
 #include "core/shadinguniforms.h"
@@ -14,7 +16,11 @@ ShadowMapper::ShadowMapper()
       samplingRate("samplingRate", "Sampling rate", "Samples per voxel length along light rays",
                    2.0f, 0.01f, 64.0f),
       filterSize("filterSize", "Filter size", "Percentage-closer filter width in texels", 3, 1,
-                 31) {
+                 31),
+      emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
+                         "Jump over bricks where the transfer function is transparent (the map "
+                         "does not change)",
+                         true) {
     addPort(volume);
     addPort(tf);
     addPort(shadowMap);
@@ -23,6 +29,7 @@ ShadowMapper::ShadowMapper()
     addProperty(threshold);
     addProperty(samplingRate);
     addProperty(filterSize);
+    addProperty(emptySpaceSkipping);
     resolution.setQualityKnob();
     samplingRate.setQualityKnob();
     filterSize.setQualityKnob();
@@ -35,7 +42,8 @@ void ShadowMapper::process(ProcessContext& ctx) {
     const LightFrame frame = makeLightFrame(light.get(), glm::dmat4(textureToWorld));
     const int res = resolution.get();
     const std::string key = lightToString(light.get()) + "|" + std::to_string(res) + "|" +
-                            formatFloat(threshold.get()) + "|" + formatFloat(samplingRate.get());
+                            formatFloat(threshold.get()) + "|" + formatFloat(samplingRate.get()) +
+                            (emptySpaceSkipping.get() ? "|skip" : "");
 
     const bool render = !depth_ || volume.hasChanged() || tf.hasChanged() || key != renderedFor_;
     if (render) {
@@ -43,7 +51,15 @@ void ShadowMapper::process(ProcessContext& ctx) {
             depth_ = std::make_shared<Texture2D>(glm::ivec2(res), GL_R32F);
             depth_->setFilter(GL_NEAREST, GL_NEAREST);
         }
-        auto program = ctx.shaders->program({"", "", "shadowmapper.comp", {}});
+        // A threshold of 0 blocks the light at every sample, transparent ones too: no skipping.
+        const bool skip = emptySpaceSkipping.get() && threshold.get() > 0.0f;
+        std::map<std::string, std::string> defines;
+        if (skip) {
+            defines["SKIP_EMPTY"] = "1";
+            occupancy_.update(vol, *tfData);
+        }
+        auto program = ctx.shaders->program({"", "", "shadowmapper.comp", defines});
+        if (skip) occupancy_.bind(*program);
         setLightRayUniforms(*program, frame, textureToWorld);
         program->setUniform("mapSize", glm::ivec2(res));
         program->setUniform("volumeDims", glm::vec3(vol->dims()));

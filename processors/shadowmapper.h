@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/datatypes.h"
+#include "core/emptyspace.h"
 #include "core/processor.h"
 #include "core/properties.h"
 #include "core/shadowdata.h"
@@ -26,6 +27,8 @@ namespace lucent {
 ///   samplingRate  samples per voxel length along the light's rays (0.01..64, default 2).
 ///   filterSize    width of the percentage-closer filter in texels (1..31, default 3; even
 ///                 widths take the next odd one). Changing it re-uses the rendered map.
+///   emptySpaceSkipping  the light's rays jump over bricks where the transfer function is
+///                 transparent (core/emptyspace.h; default on): the same map, sooner.
 /// A camera change does not re-run it; a light, volume or transfer-function change does.
 /// Statistic "rendered": 1 when the map was rendered, 0 when only the filter changed.
 class ShadowMapper : public Processor {
@@ -34,6 +37,7 @@ class ShadowMapper : public Processor {
 public:
     ShadowMapper();
     void process(ProcessContext& ctx) override;
+    bool usesImageSize() const override { return false; }
 
     Inport<Volume> volume{"volume", "the volume"};
     Inport<TransferFunction> tf{"tf", "transfer function"};
@@ -44,10 +48,12 @@ public:
     FloatProperty threshold;
     FloatProperty samplingRate;
     IntProperty filterSize;
+    BoolProperty emptySpaceSkipping;
 
 private:
     std::shared_ptr<Texture2D> depth_;
     std::string renderedFor_;
+    OccupancyCache occupancy_;
 };
 
 }  // namespace lucent

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
@@ -15,7 +16,11 @@ ShadowVolumeProcessor::ShadowVolumeProcessor()
       samplingRate("samplingRate", "Sampling rate", "Samples per voxel length along shadow rays",
                    1.0f, 0.01f, 64.0f),
       format("format", "Format", "Storage precision",
-             {{"float16", "16-bit float"}, {"float32", "32-bit float"}}, "float16") {
+             {{"float16", "16-bit float"}, {"float32", "32-bit float"}}, "float16"),
+      emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
+                         "Jump over bricks where the transfer function is transparent (the "
+                         "cache does not change)",
+                         true) {
     addPort(volume);
     addPort(tf);
     addPort(shadowVolume);
@@ -23,6 +28,7 @@ ShadowVolumeProcessor::ShadowVolumeProcessor()
     addProperty(resolution);
     addProperty(samplingRate);
     addProperty(format);
+    addProperty(emptySpaceSkipping);
     resolution.setQualityKnob();
     samplingRate.setQualityKnob();
     format.setQualityKnob();
@@ -42,8 +48,13 @@ void ShadowVolumeProcessor::process(ProcessContext& ctx) {
     const bool half = format.get() == "float16";
     const GLenum internal = half ? GL_R16F : GL_R32F;
     const glm::ivec3 grid = gridDims(vol->dims(), resolution.get());
-    auto program = ctx.shaders->program(
-        {"", "", "shadowvolume.comp", {{"SHADOW_FORMAT", half ? "r16f" : "r32f"}}});
+    std::map<std::string, std::string> defines{{"SHADOW_FORMAT", half ? "r16f" : "r32f"}};
+    if (emptySpaceSkipping.get()) {
+        defines["SKIP_EMPTY"] = "1";
+        occupancy_.update(vol, *tfData);
+    }
+    auto program = ctx.shaders->program({"", "", "shadowvolume.comp", defines});
+    if (emptySpaceSkipping.get()) occupancy_.bind(*program);
 
     auto out = std::make_shared<ShadowVolume>();
     out->dims = grid;

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "core/datatypes.h"
+#include "core/emptyspace.h"
 #include "core/processor.h"
 #include "core/properties.h"
 #include "core/shadowdata.h"
@@ -21,12 +22,15 @@ namespace lucent {
 ///                 axes get cells in proportion to their voxel counts (at least 1).
 ///   samplingRate  samples per voxel length along the shadow rays (0.01..64, default 1).
 ///   format        float16 (2 bytes per cell, default) | float32.
+///   emptySpaceSkipping  the cells' shadow rays jump over bricks where the transfer function
+///                 is transparent (core/emptyspace.h; default on): the same cache, sooner.
 class ShadowVolumeProcessor : public Processor {
     LUCENT_PROCESSOR(ShadowVolumeProcessor, "ShadowVolume", "Lighting",
                      "Precomputed light transmittance per voxel (3D shadow cache)")
 public:
     ShadowVolumeProcessor();
     void process(ProcessContext& ctx) override;
+    bool usesImageSize() const override { return false; }
 
     /// The grid for a volume of `dims` voxels at `resolution` cells along the longest axis.
     static glm::ivec3 gridDims(glm::ivec3 dims, int resolution);
@@ -39,6 +43,10 @@ public:
     IntProperty resolution;
     FloatProperty samplingRate;
     OptionProperty format;
+    BoolProperty emptySpaceSkipping;
+
+private:
+    OccupancyCache occupancy_;
 };
 
 }  // namespace lucent

@@ -1,5 +1,7 @@
 // ShadowMapper: per texel of the light's map, the LightFrame depth of the first point along
 // the texel's ray whose opacity reaches `threshold`, or noOccluder (docs/shadows.md).
+// SKIP_EMPTY (threshold > 0 only): the rays jump over transparent bricks
+// (lib/emptyspace.glsl) on their own sample grid, the same map.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "lib/sampling.glsl"
@@ -14,6 +16,9 @@ uniform vec3 volumeDims;
 uniform float samplingRate;  // samples per voxel length
 uniform float threshold;
 uniform float noOccluder;
+#ifdef SKIP_EMPTY
+#include "lib/emptyspace.glsl"
+#endif
 
 const int MAX_SAMPLES = 1 << 16;
 const int REFINE_STEPS = 8;  // bisection: the crossing to 1/256 of a step
@@ -31,20 +36,36 @@ void main() {
         float lengthVoxels = (s1 - s0) * length(d * volumeDims);
         int n = int(clamp(ceil(lengthVoxels * samplingRate), 1.0, float(MAX_SAMPLES)));
         float ds = (s1 - s0) / float(n);
-        float below = s0;  // the last depth known to be below the threshold (or the entry)
+        float below = s0;   // the last depth known to be below the threshold (or the entry)
+        float above = -1.0; // the first sample's depth at or above it
         for (int i = 0; i < n; ++i) {
             float s = s0 + (float(i) + 0.5) * ds;
+#ifdef SKIP_EMPTY
+            vec3 cell;
+            if (emptyBrick(o + s * d, cell)) {
+                // Every sample up to where the ray leaves the brick is below the threshold.
+                int last = max(int(ceil((brickLeave(o, d, cell) - s0) / ds - 0.5)) - 1, i);
+                below = s0 + (float(last) + 0.5) * ds;
+                i = last;
+                continue;
+            }
+#endif
             if (alphaAt(o + s * d) >= threshold) {
-                float lo = below, hi = s;
-                for (int k = 0; k < REFINE_STEPS; ++k) {
-                    float mid = 0.5 * (lo + hi);
-                    if (alphaAt(o + mid * d) >= threshold) hi = mid;
-                    else lo = mid;
-                }
-                depth = hi;
+                above = s;
                 break;
             }
             below = s;
+        }
+        // The bisection after the loop: inside it, a whole SIMD group of rays would wait for
+        // each one that hits.
+        if (above >= 0.0) {
+            float lo = below, hi = above;
+            for (int k = 0; k < REFINE_STEPS; ++k) {
+                float mid = 0.5 * (lo + hi);
+                if (alphaAt(o + mid * d) >= threshold) hi = mid;
+                else lo = mid;
+            }
+            depth = hi;
         }
     }
     imageStore(depthImage, t, vec4(depth));

@@ -9,7 +9,9 @@ uniform float brickSize;                           // voxels per brick edge
 
 // The brick of texture position p (the brick of the voxel p lies in), and whether it is empty.
 bool emptyBrick(vec3 p, out vec3 cell) {
-    cell = min(floor(floor(p * volumeDims) / brickSize), vec3(textureSize(occupancy, 0) - 1));
+    // Clamped both ways: a light ray's point may lie a rounding error outside the box.
+    cell = clamp(floor(floor(p * volumeDims) / brickSize), vec3(0.0),
+                 vec3(textureSize(occupancy, 0) - 1));
     return texelFetch(occupancy, ivec3(cell), 0).r == 0.0;
 }
 

@@ -3,10 +3,15 @@
 // image is the same bit for bit, with fewer samples taken.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/emptyspace.h"
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
+#include "core/shadowdata.h"
 #include "core/transferfunction.h"
+#include "processors/shadowmapper.h"
+#include "processors/shadowvolume.h"
 #include "testscene.h"
 
 namespace lucent::test {
@@ -72,6 +77,53 @@ TEST(EmptySpaceSkipping, KeepsTheRayTracersIsoSurface) {
     auto [off, on] = compareSkipping(s);
     std::printf("  samples %.0f -> %.0f\n", off, on);
     EXPECT_LT(on, off);
+}
+
+// The light caches skip the same way: a shadow map (first hits, bisected after the march)
+// and a shadow volume (alpha shadow rays) of a torus in empty space are the same texels bit
+// for bit with skipping on, for a point and a directional light.
+TEST(EmptySpaceSkipping, LightCachesAreTheSameTexels) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders;
+    {
+        Network net;
+        Processor& src = net.addProcessor(shape("torus", 48), "source");
+        auto& tf = add<TransferFunctionSource>(net, "tf");
+        tf.keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.6 1 0.7 0.4 0.6; 1 1 1 1 0.9");
+        auto& mapper = add<ShadowMapper>(net, "mapper");
+        auto& sv = add<ShadowVolumeProcessor>(net, "sv");
+        for (Processor* p : {static_cast<Processor*>(&mapper), static_cast<Processor*>(&sv)}) {
+            net.connect(*src.outport("volume"), *p->inport("volume"));
+            net.connect(tf.tf, *p->inport("tf"));
+        }
+        mapper.resolution.set(96);
+        mapper.threshold.set(0.3f);
+        sv.resolution.set(40);
+        Evaluator ev(net, gl.get(), &shaders);
+        for (const char* light : {"type=point;position=2 3 2", "type=directional;position=0.3 1 0.2"}) {
+            mapper.light.fromString(light);
+            sv.light.fromString(light);
+            std::vector<float> depth[2], transmittance[2];
+            for (int skip = 0; skip < 2; ++skip) {
+                mapper.emptySpaceSkipping.set(skip == 1);
+                sv.emptySpaceSkipping.set(skip == 1);
+                auto rep = ev.evaluate({&mapper, &sv});
+                ASSERT_TRUE(rep.ok()) << rep.errors.front();
+                depth[skip] = mapper.shadowMap.data()->depth->readFloats(1);
+                transmittance[skip] = sv.shadowVolume.data()->transmittance->readFloats(1);
+            }
+            EXPECT_EQ(depth[1], depth[0]) << light;
+            EXPECT_EQ(transmittance[1], transmittance[0]) << light;
+            // Not vacuous: the map has hits and misses, the volume shadow and light.
+            auto hits = std::count_if(depth[0].begin(), depth[0].end(),
+                                      [](float d) { return d < ShadowMap::kNoOccluder; });
+            EXPECT_GT(hits, 100) << light;
+            EXPECT_LT(hits, long(depth[0].size()) - 100) << light;
+            EXPECT_LT(*std::min_element(transmittance[0].begin(), transmittance[0].end()), 0.5f);
+            EXPECT_EQ(*std::max_element(transmittance[0].begin(), transmittance[0].end()), 1.0f);
+        }
+    }
+    shaders.clear();
 }
 
 // Brick ranges hold every voxel a trilinear sample in the brick reads; occupancy follows
