@@ -29,6 +29,7 @@ GradientPrecompute::GradientPrecompute()
     addProperty(carryValue);
     method.setQualityKnob();
     format.setQualityKnob();
+    carryValue.setQualityKnob();
 }
 
 void GradientPrecompute::process(ProcessContext& ctx) {
