@@ -16,10 +16,12 @@ public:
     double budgetMs() const { return budgetMs_; }
     double minScale() const { return minScale_; }
 
-    /// The frame at scale() took frameMs: moves scale() to the largest step whose predicted
-    /// time, frameMs (s / scale())^2, stays within the budget. A frame within 15 % of the
-    /// budget keeps the scale (no flicker between two sizes). Returns the new scale.
-    double update(double frameMs);
+    /// A frame at scale `renderedAt` took frameMs: moves scale() to the largest step whose
+    /// predicted time, frameMs (s / renderedAt)^2, stays within the budget. A frame within
+    /// 15 % of the budget keeps its scale (no flicker between two sizes). Returns the new
+    /// scale. Without renderedAt, the frame rendered at scale().
+    double update(double frameMs, double renderedAt);
+    double update(double frameMs) { return update(frameMs, scale_); }
 
     static constexpr double kStep = 1.0 / 16.0;
 

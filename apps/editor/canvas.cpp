@@ -92,7 +92,6 @@ void RenderController::detach() {
 
 void RenderController::attach() {
     evaluator_ = std::make_unique<Evaluator>(doc_.network(), gl_, shaders_);
-    if (interacting_ && adaptiveOn_) evaluator_->setImageScale(adaptive_.scale());
     evaluator_->setProgressCallback([this](const Processor& p, double fraction) {
         emit progress(QString::fromStdString(p.name()), fraction);
     });
@@ -163,28 +162,21 @@ void RenderController::requestRender() { timer_.start(); }
 
 void RenderController::setAdaptiveResolution(bool on) {
     adaptiveOn_ = on;
-    if (!on && evaluator_ && evaluator_->imageScale() != 1.0) {
-        evaluator_->setImageScale(1.0);
-        requestRender();
-    }
+    if (!on && renderedScale_ != 1.0) requestRender();  // replace the reduced frame
 }
 
 void RenderController::setInteractiveBudget(double ms, double minScale) {
     adaptive_ = AdaptiveResolution(ms, minScale);
 }
 
-void RenderController::beginInteraction() {
-    interacting_ = true;
-    if (adaptiveOn_ && evaluator_) evaluator_->setImageScale(adaptive_.scale());
-}
+// The scale is applied when a frame renders, not here: a click without a move re-renders
+// nothing.
+void RenderController::beginInteraction() { interacting_ = true; }
 
 void RenderController::endInteraction() {
     if (!interacting_) return;
     interacting_ = false;
-    if (evaluator_ && evaluator_->imageScale() != 1.0) {
-        evaluator_->setImageScale(1.0);
-        requestRender();  // the final frame, full size
-    }
+    if (renderedScale_ != 1.0) requestRender();  // the final frame, full size
 }
 
 void RenderController::renderNow() {
@@ -201,15 +193,17 @@ void RenderController::renderNow() {
     EvaluationReport report;
     try {
         if (gl_) gl_->makeCurrent();
-        const auto start = std::chrono::steady_clock::now();
+        const bool adapt = interacting_ && adaptiveOn_;
+        evaluator_->setImageScale(adapt ? adaptive_.scale() : 1.0);
         renderedScale_ = evaluator_->imageScale();
+        const auto start = std::chrono::steady_clock::now();
         report = evaluator_->evaluate({p});
         ++renders_;
-        if (interacting_ && adaptiveOn_) {
-            // The next interactive frame's scale, from what this one cost.
+        if (adapt) {
+            // The next interactive frame's scale, from what this one cost at its scale.
             const double ms = std::chrono::duration<double, std::milli>(
                                   std::chrono::steady_clock::now() - start).count();
-            evaluator_->setImageScale(adaptive_.update(ms));
+            adaptive_.update(ms, renderedScale_);
         }
         auto* out = asImagePort(dynamic_cast<OutportBase*>(&doc_.network().findPort(port())));
         auto rt = out ? out->data() : nullptr;
@@ -232,6 +226,7 @@ void RenderController::runSinks() {
     EvaluationReport report;
     try {
         if (gl_) gl_->makeCurrent();
+        evaluator_->setImageScale(1.0);  // files are written at the network's size
         report = evaluator_->evaluate();
     } catch (const std::exception& e) {
         report.errors.push_back(std::string("evaluation: ") + e.what());
@@ -266,6 +261,11 @@ Canvas::Canvas(EditorDocument& doc, RenderController& renderer, QWidget* parent)
     wheelEnd_.setSingleShot(true);
     wheelEnd_.setInterval(300);
     connect(&wheelEnd_, &QTimer::timeout, &renderer_, &RenderController::endInteraction);
+    // The pause that ends a zoom counts from the last frame: a frame longer than the pause
+    // must not end the interaction between two wheel steps.
+    connect(&renderer_, &RenderController::rendered, this, [this] {
+        if (wheelEnd_.isActive()) wheelEnd_.start();
+    });
 }
 
 void Canvas::setImage(const QImage& image) {
@@ -309,7 +309,10 @@ void Canvas::mousePressEvent(QMouseEvent* e) {
     last_ = e->position().toPoint();
     // One drag is one undo step.
     doc_.breakMerge();
-    if (drag_ != Drag::None) renderer_.beginInteraction();
+    if (drag_ != Drag::None) {
+        wheelEnd_.stop();  // a zoom's pending end must not end this drag
+        renderer_.beginInteraction();
+    }
 }
 
 void Canvas::mouseMoveEvent(QMouseEvent* e) {

@@ -106,14 +106,23 @@ private slots:
         QCOMPARE(r.imageScale(), 0.25);
         QVERIFY(r.lastReport().ok());
         QVERIFY(r.image().pixelColor(64, 64) != r.image().pixelColor(2, 2));  // still the head
+        // However fast the reduced frames were, the release itself asks for the full one.
+        r.setInteractiveBudget(1e6);
         QTest::mouseRelease(canvas, Qt::LeftButton, {}, c + QPoint(60, 0));
         QVERIFY(!r.interacting());
-        r.renderNow();
-        QCOMPARE(r.image().size(), QSize(512, 512));
+        QTRY_COMPARE(r.image().size(), QSize(512, 512));
         QCOMPARE(r.imageScale(), 1.0);
         QCOMPARE(net.imageSize(), glm::ivec2(512, 512));
         const ProcessorRun* source = r.lastReport().find("source");
         QVERIFY(source && !source->ran);
+
+        // A click without a move renders nothing.
+        const int renders = r.renderCount();
+        r.setInteractiveBudget(1.0, 0.25);
+        QTest::mousePress(canvas, Qt::LeftButton, {}, c);
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, c);
+        QTest::qWait(50);
+        QCOMPARE(r.renderCount(), renders);
 
         // Off: every frame of a drag is full size.
         r.setAdaptiveResolution(false);

@@ -23,6 +23,17 @@ TEST(AdaptiveResolution, ScalesByTheSquareRootOfTheTimeRatio) {
     EXPECT_DOUBLE_EQ(a.update(130.0), 0.4375);
 }
 
+// The frame's own scale is what the time was measured at, whatever scale() says (the
+// controller may have rendered a full frame meanwhile).
+TEST(AdaptiveResolution, PredictsFromTheScaleTheFrameRenderedAt) {
+    AdaptiveResolution a(100.0, 0.25);
+    EXPECT_DOUBLE_EQ(a.update(400.0), 0.5);
+    EXPECT_DOUBLE_EQ(a.update(100.0, 1.0), 1.0) << "within the band at full size";
+    EXPECT_DOUBLE_EQ(a.update(25.0, 0.5), 1.0);
+    EXPECT_DOUBLE_EQ(a.update(1600.0, 1.0), 0.25);
+    EXPECT_DOUBLE_EQ(a.update(10.0, 0.0), 0.25) << "no such scale: ignored";
+}
+
 TEST(AdaptiveResolution, StaysWithinItsLimitsAndIgnoresBadTimes) {
     AdaptiveResolution a(50.0, 0.3);
     EXPECT_DOUBLE_EQ(a.minScale(), 0.3125) << "rounded up to a step of 1/16";
