@@ -10,7 +10,7 @@
 #include "core/registry.h"
 
 /// Bumped whenever a change to core's headers breaks binary compatibility with plugins.
-#define LUCENT_PLUGIN_ABI_VERSION 1u
+#define LUCENT_PLUGIN_ABI_VERSION 2u
 
 #define LUCENT_STRINGIFY2(x) #x
 #define LUCENT_STRINGIFY(x) LUCENT_STRINGIFY2(x)
