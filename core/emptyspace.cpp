@@ -69,16 +69,17 @@ OccupancyCache::OccupancyCache() = default;
 OccupancyCache::~OccupancyCache() = default;
 
 void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
-                            double isoValue) {
+                            double isoValue, double margin) {
     if (!ranges_ || volume_.lock() != volume) {
         ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*volume));
         volume_ = volume;
         texture_.reset();
     }
-    if (texture_ && keys_ == tf.keys() && iso_ == isoValue) return;
+    if (texture_ && keys_ == tf.keys() && iso_ == isoValue && margin_ == margin) return;
     keys_ = tf.keys();
     iso_ = isoValue;
-    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue);
+    margin_ = margin;
+    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
     if (!texture_) {
         texture_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
                                                occupied.data());

@@ -43,9 +43,11 @@ class OccupancyCache {
 public:
     OccupancyCache();
     ~OccupancyCache();
-    /// Brings the occupancy up to date for this volume, transfer function and iso value.
+    /// Brings the occupancy up to date for this volume, transfer function, iso value and
+    /// margin (brickOccupancy's: widen it where samples read values less exactly than the
+    /// volume texture holds them).
     void update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
-                double isoValue = -1.0);
+                double isoValue = -1.0, double margin = 1e-4);
     /// Binds the occupancy to unit 15 and sets `brickSize`, as lib/emptyspace.glsl reads them.
     void bind(Program& program) const;
     bool ready() const { return texture_ != nullptr; }
@@ -56,6 +58,7 @@ private:
     std::shared_ptr<Texture3D> texture_;
     std::vector<TFKey> keys_;
     double iso_ = -1.0;
+    double margin_ = 0.0;
 };
 
 }  // namespace lucent

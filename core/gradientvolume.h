@@ -22,6 +22,10 @@ struct GradientVolume {
     /// w holds the volume's value exactly enough to classify with: float32 texels, or
     /// float16 texels of an 8-bit volume (within 2^-11, an eighth of an 8-bit step).
     bool carriesValue = false;
+    /// The most w differs from the volume texture's value where carriesValue: 0 for float32,
+    /// 2^-11 for float16 (one unit in the last place of [0.5, 1)). Empty-space skipping
+    /// widens its margin by it, so a brick's range holds every value a sample reads.
+    float valueError = 0.0f;
     static constexpr float kPackedScale = 2.0f;
     glm::ivec3 dims{0};
     std::string method;  // the filter that computed it ("central", "sobel", ...)

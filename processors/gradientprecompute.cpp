@@ -48,6 +48,7 @@ void GradientPrecompute::process(ProcessContext& ctx) {
     out->packed = packed;
     out->carriesValue =
         carryValue.get() && !packed && (f == "float32" || vol->type() == VoxelType::UInt8);
+    out->valueError = out->carriesValue && f == "float16" ? 1.0f / 2048.0f : 0.0f;
     program->setUniform("packedScale", GradientVolume::kPackedScale);
     out->texture = std::make_shared<Texture3D>(vol->dims(), internal, GL_RGBA, GL_FLOAT, nullptr);
 

@@ -1,6 +1,7 @@
 #include "processors/raycaster.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/gl/shadermanager.h"
@@ -283,7 +284,13 @@ void Raycaster::bindInputs(const Inputs& in) const {
 }
 
 void Raycaster::updateOccupancy(const Inputs& in) {
-    if (emptySpaceSkipping.get() && skippingAllowed()) occupancy_.update(in.volume, *in.tf, skipIsoValue());
+    if (!emptySpaceSkipping.get() || !skippingAllowed()) return;
+    // Samples that read their value from float16 gradient texels may land that much outside
+    // a brick's range (in TF coordinates).
+    double margin = 1e-4;
+    if (in.gradients && in.gradients->carriesValue && shading.get() != "none")
+        margin += double(in.gradients->valueError) * std::abs(volumeTextureToTF(*in.volume).x);
+    occupancy_.update(in.volume, *in.tf, skipIsoValue(), margin);
 }
 
 void Raycaster::resetSampleCounter() {
