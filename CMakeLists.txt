@@ -24,7 +24,7 @@ option(LUCENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 if(LUCENT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "LUCENT_FUZZ=ON needs clang: configure with "
-      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
+      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ (scripts/hostile-build.sh does)")
   endif()
   # The libraries get coverage instrumentation without libFuzzer's main; the targets link it.
   # Test binaries built in the same tree link without it: the sanitizer runtime answers the

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (ctest).
 # With --hostile, or when CI=true, it then also runs the hostile-input checks: the unit and
-# stability tests under ASan + UBSan (scripts/sanitize.sh, build-asan) and a short run of every
-# fuzz target (scripts/fuzz.sh, build-fuzz; FUZZ_SECONDS per target, default 8).
+# stability tests under ASan + UBSan (scripts/sanitize.sh) and a short run of every fuzz target
+# (scripts/fuzz.sh; FUZZ_SECONDS per target, default 8), both in the one clang tree
+# build-hostile that scripts/hostile-build.sh makes.
 #   bash scripts/test.sh [--hostile | --no-hostile]
 set -euo pipefail
 cd "$(dirname "$0")/.."

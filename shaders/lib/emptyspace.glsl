@@ -1,7 +1,8 @@
 // Empty-space skipping (core/emptyspace.h, docs/performance.md): the occupancy of the
 // bricks of brickSize^3 voxels (0: the transfer function is transparent for every sample in
-// the brick). Needs `volumeDims`. The Raycaster binds the occupancy to unit 15 when its
-// `emptySpaceSkipping` is on (define SKIP_EMPTY).
+// the brick). Needs `volumeDims`. The Raycaster, the ShadowMapper and the ShadowVolume bind
+// the occupancy to unit 15 when their `emptySpaceSkipping` is on (define SKIP_EMPTY;
+// OccupancyCache::bind).
 #pragma once
 
 layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 transparent
