@@ -365,6 +365,7 @@ void main() {
 
     vec4 acc = vec4(0.0);
     bool hit = false;
+    vec3 firstP = vec3(0.0);
     int taken = n;
 #if SHADING
     // World positions along the ray (textureToWorld is affine): one multiply-add a sample.
@@ -432,10 +433,7 @@ void main() {
 #endif
         if (c.a > 0.0) {
             if (!hit) {
-#if !RAY_INPUT
-                vec4 clip = textureToClip * vec4(p, 1.0);
-                gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
-#endif
+                firstP = p;
                 hit = true;
             }
 #if SHADING && GRADIENT_CARRIES_VALUE
@@ -466,6 +464,15 @@ void main() {
         else
             spawnStraight(start, dir, b, weight * (1.0 - front.a), inside);
 #endif
+    }
+#endif
+#if !RAY_INPUT
+    // The depth of the first contributing sample, here rather than where it is found: code
+    // in the loop costs llvmpipe on every iteration, skipped branch or not (about 11 % of an
+    // unshaded frame; docs/performance.md).
+    if (hit) {
+        vec4 clip = textureToClip * vec4(firstP, 1.0);
+        gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
     }
 #endif
 #ifdef COUNT_SAMPLES
