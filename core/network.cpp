@@ -301,6 +301,13 @@ std::vector<NetworkProblem> Network::validate() const {
     return problems;
 }
 
+std::vector<NetworkProblem> Network::checkInputFiles() const {
+    std::vector<NetworkProblem> problems;
+    for (auto& p : processors_)
+        for (auto& m : p->inputFileProblems()) problems.push_back({p->label() + ": " + m, p.get()});
+    return problems;
+}
+
 std::filesystem::path Network::baseDirectory() const {
     if (filePath_.empty()) return std::filesystem::current_path();
     return std::filesystem::absolute(filePath_).parent_path();

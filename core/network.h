@@ -85,6 +85,9 @@ public:
     /// Every problem that keeps the network from being evaluated: required inports left
     /// unconnected, cycles, dangling references.
     std::vector<NetworkProblem> validate() const;
+    /// Every processor's inputFileProblems(): input files that are missing or not regular
+    /// files. Separate from validate(), which looks at the network alone.
+    std::vector<NetworkProblem> checkInputFiles() const;
 
     /// Processors that feed p, directly or not.
     std::vector<Processor*> upstream(const Processor& p) const;

@@ -1,7 +1,11 @@
 #include "core/processor.h"
 
+#include <filesystem>
+#include <system_error>
+
 #include "core/error.h"
 #include "core/network.h"
+#include "core/properties.h"
 
 namespace lucent {
 
@@ -47,6 +51,26 @@ OutportBase* Processor::outport(const std::string& name) const {
 Port* Processor::port(const std::string& name) const {
     if (auto* p = inport(name)) return p;
     return outport(name);
+}
+
+std::string inputFileProblem(const FileProperty& f) {
+    if (f.get().empty()) return {};
+    const std::filesystem::path path = f.resolved();
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status))
+        return "property '" + f.id() + "': file '" + path.string() + "' does not exist";
+    if (!std::filesystem::is_regular_file(status))
+        return "property '" + f.id() + "': '" + path.string() + "' is not a regular file";
+    return {};
+}
+
+std::vector<std::string> Processor::inputFileProblems() const {
+    std::vector<std::string> problems;
+    for (Property* p : properties_)
+        if (auto* f = dynamic_cast<const FileProperty*>(p); f && f->mode() == FileProperty::Mode::Open)
+            if (auto m = inputFileProblem(*f); !m.empty()) problems.push_back(std::move(m));
+    return problems;
 }
 
 Property* Processor::property(const std::string& id) const {

@@ -16,6 +16,8 @@
 
 namespace lucent {
 
+class FileProperty;
+
 class GLContext;
 class ShaderManager;
 class Network;
@@ -98,6 +100,11 @@ public:
     /// new data reaches: a volume-side processor (gradients, shadow volume, histograms)
     /// answers false and keeps its result. Default true, the safe answer for a plugin.
     virtual bool usesImageSize() const { return true; }
+    /// What a run would find wrong with the files this processor reads, seen without running
+    /// it (Network::checkInputFiles, `lucent validate`): by default, each non-empty Open-mode
+    /// FileProperty whose file does not exist or is not a regular file. A processor that
+    /// reads a file only in some modes (VolumeSource) overrides it.
+    virtual std::vector<std::string> inputFileProblems() const;
 
     /// GL resources. initialize() runs once before the first process(), with a current context.
     virtual void initialize(ProcessContext&) {}
@@ -142,5 +149,9 @@ private:
     int sourceLine_ = 0;
     std::vector<std::pair<std::string, std::string>> metaData_;
 };
+
+/// The problem with an Open-mode file property's file ("" when none, or when it is empty):
+/// what Processor::inputFileProblems reports per property.
+std::string inputFileProblem(const FileProperty& file);
 
 }  // namespace lucent

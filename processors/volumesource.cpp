@@ -38,6 +38,14 @@ VolumeSource::VolumeSource()
     addProperty(voxelType);
 }
 
+std::vector<std::string> VolumeSource::inputFileProblems() const {
+    if (generator.get() != "file") return {};
+    if (file.get().empty()) return {"property 'file' is empty and generator is 'file'"};
+    std::string m = inputFileProblem(file);
+    if (m.empty()) return {};
+    return {m};
+}
+
 void VolumeSource::process(ProcessContext& ctx) {
     std::string key;
     if (generator.get() == "file") {

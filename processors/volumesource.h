@@ -22,6 +22,8 @@ public:
     VolumeSource();
     void process(ProcessContext& ctx) override;
     bool usesImageSize() const override { return false; }
+    /// The file only where generator is "file"; an empty one there is a problem too.
+    std::vector<std::string> inputFileProblems() const override;
 
     Outport<Volume> volume{"volume", "the loaded or generated volume"};
     FileProperty file;

@@ -180,6 +180,7 @@ void MainWindow::buildMenus() {
                    &RenderController::runSinks);
     net->addAction(tr("&Validate"), QKeySequence(Qt::CTRL | Qt::Key_T), this, [this] {
         auto problems = doc_->network().validate();
+        for (auto& p : doc_->network().checkInputFiles()) problems.push_back(p);
         if (problems.empty()) log(tr("the network is valid"), 0);
         for (auto& p : problems) log(qstr(p.message), 1);
     });

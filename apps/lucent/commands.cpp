@@ -320,7 +320,8 @@ int validateCommand(Args& args) {
         if (args.toggle("--help") || args.toggle("-h")) {
             std::cout << "usage: lucent validate NETWORK [--plugin-dir DIR]...\n\n"
                          "Checks a network file: XML, processor types, properties and their\n"
-                         "values, connections (types, cycles), links, required inports.\n"
+                         "values, connections (types, cycles), links, required inports, and\n"
+                         "that the files it reads exist.\n"
                          "Prints each problem as file:line: message. Exit 0 when valid, 1 if not.\n";
             return 0;
         } else if (args.flag("--plugin-dir")) pluginDirs.emplace_back(args.value("--plugin-dir"));
@@ -333,9 +334,12 @@ int validateCommand(Args& args) {
     rt.loadPlugins(pluginDirs);
     std::vector<NetworkIssue> issues;
     auto net = loadNetwork(networkPath, rt.registry, &issues);
-    if (net)
+    if (net) {
         for (auto& p : net->validate())
             issues.push_back({networkPath, p.processor ? p.processor->sourceLine() : 0, p.message});
+        for (auto& p : net->checkInputFiles())
+            issues.push_back({networkPath, p.processor ? p.processor->sourceLine() : 0, p.message});
+    }
     for (auto& i : issues) std::cerr << i.str() << "\n";
     if (issues.empty()) {
         std::cout << networkPath << ": valid (" << net->processors().size() << " processors, "

@@ -1,6 +1,8 @@
 // The lucent tool's commands, flags and error messages.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "tests/e2e/cli.h"
 
 using namespace lucent::test;
@@ -66,6 +68,59 @@ TEST(CliTest, MissingAndBrokenNetworksNameFileAndLine) {
 
     r = runLucent("run " + data("networks/broken.xml"));
     EXPECT_EQ(r.exitCode, 1);
+}
+
+// validate also looks at the files a network reads: a missing volume or transfer-function
+// file, a folder where a file should be, named with the file and the processor's line. A
+// stale path a procedural VolumeSource does not read is no problem.
+TEST(CliTest, ValidateNamesMissingInputFiles) {
+    auto dir = freshDir("validate-files");
+    auto write = [&](const char* name, const std::string& source, const std::string& tf) {
+        std::ofstream(dir / name) << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                                     "<LucentNetwork version=\"1\">\n"
+                                     "    <Processor type=\"VolumeSource\" name=\"source\">\n"
+                                  << source
+                                  << "    </Processor>\n"
+                                     "    <Processor type=\"TransferFunction\" name=\"tf\">\n"
+                                  << tf
+                                  << "    </Processor>\n"
+                                     "</LucentNetwork>\n";
+        return dir / name;
+    };
+    std::filesystem::create_directories(dir / "folder.nii");
+    auto missing = write("missing.xml",
+                         "        <Property id=\"generator\" value=\"file\"/>\n"
+                         "        <Property id=\"file\" value=\"nowhere.nii.gz\"/>\n",
+                         "        <Property id=\"file\" value=\"gone.tf\"/>\n");
+    auto r = runLucent("validate " + quoted(missing));
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_TRUE(contains(r.out, "missing.xml:3: 'source' (VolumeSource): property 'file': file '" +
+                                    (dir / "nowhere.nii.gz").string() + "' does not exist"))
+        << r.out;
+    EXPECT_TRUE(contains(r.out, "missing.xml:7: 'tf' (TransferFunction): property 'file': file '" +
+                                    (dir / "gone.tf").string() + "' does not exist"))
+        << r.out;
+
+    auto folder = write("folder.xml",
+                        "        <Property id=\"generator\" value=\"file\"/>\n"
+                        "        <Property id=\"file\" value=\"folder.nii\"/>\n",
+                        "");
+    r = runLucent("validate " + quoted(folder));
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_TRUE(contains(r.out, "is not a regular file")) << r.out;
+
+    auto empty = write("empty.xml", "        <Property id=\"generator\" value=\"file\"/>\n", "");
+    r = runLucent("validate " + quoted(empty));
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_TRUE(contains(r.out, "property 'file' is empty and generator is 'file'")) << r.out;
+
+    auto stale = write("stale.xml",
+                       "        <Property id=\"generator\" value=\"sphere\"/>\n"
+                       "        <Property id=\"file\" value=\"nowhere.nii.gz\"/>\n",
+                       "");
+    r = runLucent("validate " + quoted(stale));
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    std::filesystem::remove_all(dir);
 }
 
 TEST(CliTest, JsonReportsRunsTimesAndPruning) {
