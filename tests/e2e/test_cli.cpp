@@ -75,7 +75,9 @@ TEST(CliTest, MissingAndBrokenNetworksNameFileAndLine) {
 // stale path a procedural VolumeSource does not read is no problem.
 TEST(CliTest, ValidateNamesMissingInputFiles) {
     auto dir = freshDir("validate-files");
-    auto write = [&](const char* name, const std::string& source, const std::string& tf) {
+    // Writes a network of a VolumeSource and a TransferFunction with these property lines
+    // and validates it.
+    auto validate = [&](const char* name, const std::string& source, const std::string& tf) {
         std::ofstream(dir / name) << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                                      "<LucentNetwork version=\"1\">\n"
                                      "    <Processor type=\"VolumeSource\" name=\"source\">\n"
@@ -85,14 +87,14 @@ TEST(CliTest, ValidateNamesMissingInputFiles) {
                                   << tf
                                   << "    </Processor>\n"
                                      "</LucentNetwork>\n";
-        return dir / name;
+        return runLucent("validate " + quoted(dir / name));
+    };
+    auto prop = [](const char* id, const char* value) {
+        return std::string("        <Property id=\"") + id + "\" value=\"" + value + "\"/>\n";
     };
     std::filesystem::create_directories(dir / "folder.nii");
-    auto missing = write("missing.xml",
-                         "        <Property id=\"generator\" value=\"file\"/>\n"
-                         "        <Property id=\"file\" value=\"nowhere.nii.gz\"/>\n",
-                         "        <Property id=\"file\" value=\"gone.tf\"/>\n");
-    auto r = runLucent("validate " + quoted(missing));
+    auto r = validate("missing.xml", prop("generator", "file") + prop("file", "nowhere.nii.gz"),
+                      prop("file", "gone.tf"));
     EXPECT_EQ(r.exitCode, 1) << r.out;
     EXPECT_TRUE(contains(r.out, "missing.xml:3: 'source' (VolumeSource): property 'file': file '" +
                                     (dir / "nowhere.nii.gz").string() + "' does not exist"))
@@ -101,24 +103,15 @@ TEST(CliTest, ValidateNamesMissingInputFiles) {
                                     (dir / "gone.tf").string() + "' does not exist"))
         << r.out;
 
-    auto folder = write("folder.xml",
-                        "        <Property id=\"generator\" value=\"file\"/>\n"
-                        "        <Property id=\"file\" value=\"folder.nii\"/>\n",
-                        "");
-    r = runLucent("validate " + quoted(folder));
+    r = validate("folder.xml", prop("generator", "file") + prop("file", "folder.nii"), "");
     EXPECT_EQ(r.exitCode, 1) << r.out;
     EXPECT_TRUE(contains(r.out, "is not a regular file")) << r.out;
 
-    auto empty = write("empty.xml", "        <Property id=\"generator\" value=\"file\"/>\n", "");
-    r = runLucent("validate " + quoted(empty));
+    r = validate("empty.xml", prop("generator", "file"), "");
     EXPECT_EQ(r.exitCode, 1) << r.out;
     EXPECT_TRUE(contains(r.out, "property 'file' is empty and generator is 'file'")) << r.out;
 
-    auto stale = write("stale.xml",
-                       "        <Property id=\"generator\" value=\"sphere\"/>\n"
-                       "        <Property id=\"file\" value=\"nowhere.nii.gz\"/>\n",
-                       "");
-    r = runLucent("validate " + quoted(stale));
+    r = validate("stale.xml", prop("generator", "sphere") + prop("file", "nowhere.nii.gz"), "");
     EXPECT_EQ(r.exitCode, 0) << r.out;
     std::filesystem::remove_all(dir);
 }
