@@ -49,7 +49,8 @@ bool badNameCharacter(const std::string& name) {
 }
 }  // namespace
 
-Processor& Network::addProcessor(std::unique_ptr<Processor> p, const std::string& name) {
+Processor& Network::addProcessor(std::unique_ptr<Processor> p, const std::string& name,
+                                 std::size_t at) {
     if (!p) throw Error("addProcessor: null processor");
     if (name.empty()) throw Error("a processor needs a name");
     if (badNameCharacter(name))
@@ -59,8 +60,9 @@ Processor& Network::addProcessor(std::unique_ptr<Processor> p, const std::string
                     processor(name)->label() + ")");
     p->name_ = name;
     p->network_ = this;
-    processors_.push_back(std::move(p));
-    Processor& ref = *processors_.back();
+    auto it = processors_.insert(processors_.begin() + std::ptrdiff_t(std::min(at, processors_.size())),
+                                 std::move(p));
+    Processor& ref = **it;
     notify([&](NetworkObserver& o) { o.processorAdded(ref); });
     return ref;
 }
@@ -158,13 +160,13 @@ std::string Network::connectionProblem(const OutportBase& from, const InportBase
     return {};
 }
 
-void Network::connect(OutportBase& from, InportBase& to) {
+void Network::connect(OutportBase& from, InportBase& to, std::size_t at) {
     std::string problem = connectionProblem(from, to);
     if (!problem.empty()) throw Error(problem);
     to.connected_ = &from;
     from.connections_.push_back(&to);
     Connection c{&from, &to};
-    connections_.push_back(c);
+    connections_.insert(connections_.begin() + std::ptrdiff_t(std::min(at, connections_.size())), c);
     to.processor()->invalidate(InvalidationLevel::InvalidPorts);
     notify([&](NetworkObserver& o) { o.connectionAdded(c); });
 }
@@ -185,7 +187,7 @@ bool Network::isConnected(const OutportBase& from, const InportBase& to) const {
     return to.connectedOutport() == &from;
 }
 
-void Network::link(Property& a, Property& b) {
+void Network::link(Property& a, Property& b, std::size_t at) {
     if (&a == &b) throw Error("cannot link property '" + a.path() + "' to itself");
     if (!a.processor() || a.processor()->network() != this || !b.processor() ||
         b.processor()->network() != this)
@@ -195,7 +197,7 @@ void Network::link(Property& a, Property& b) {
                     "' (" + b.typeName() + "): the property types differ");
     if (isLinked(a, b)) throw Error("'" + a.path() + "' and '" + b.path() + "' are already linked");
     PropertyLink l{&a, &b};
-    links_.push_back(l);
+    links_.insert(links_.begin() + std::ptrdiff_t(std::min(at, links_.size())), l);
     try {
         PropagationGuard guard(propagating_, &a);
         b.setFrom(a);

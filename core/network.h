@@ -53,8 +53,14 @@ public:
     Network(const Network&) = delete;
     Network& operator=(const Network&) = delete;
 
+    /// Where add, connect and link put the new element in their list: the end, or an index
+    /// (an editor's undo puts a removed element back where it was, so a saved file does
+    /// not change order).
+    static constexpr std::size_t kAppend = static_cast<std::size_t>(-1);
+
     /// Adds and names a processor. Throws Error when the name is empty, has a '.' or is taken.
-    Processor& addProcessor(std::unique_ptr<Processor> p, const std::string& name);
+    Processor& addProcessor(std::unique_ptr<Processor> p, const std::string& name,
+                            std::size_t at = kAppend);
     /// Removes its connections and links first.
     void removeProcessor(Processor& p);
     Processor* processor(const std::string& name) const;
@@ -69,7 +75,7 @@ public:
 
     /// Throws Error (naming both ports and both types) on a type mismatch, an occupied
     /// inport, ports of the same direction, or when the connection would close a cycle.
-    void connect(OutportBase& from, InportBase& to);
+    void connect(OutportBase& from, InportBase& to, std::size_t at = kAppend);
     void disconnect(OutportBase& from, InportBase& to);
     bool isConnected(const OutportBase& from, const InportBase& to) const;
     const std::vector<Connection>& connections() const { return connections_; }
@@ -77,7 +83,7 @@ public:
     std::string connectionProblem(const OutportBase& from, const InportBase& to) const;
 
     /// Links two properties of the same type; b takes a's value now. Throws Error otherwise.
-    void link(Property& a, Property& b);
+    void link(Property& a, Property& b, std::size_t at = kAppend);
     void unlink(Property& a, Property& b);
     bool isLinked(const Property& a, const Property& b) const;
     const std::vector<PropertyLink>& links() const { return links_; }

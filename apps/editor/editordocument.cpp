@@ -99,11 +99,18 @@ private:
         auto& net = doc_.network();
         auto& out = outportAt(net, from_);
         auto& in = inportAt(net, to_);
-        if (connect) net.connect(out, in);
-        else net.disconnect(out, in);
+        if (connect) {
+            // Undoing a disconnect puts the connection back where it was in the list.
+            net.connect(out, in, connect_ ? Network::kAppend : index_);
+        } else {
+            const auto& all = net.connections();
+            index_ = std::size_t(std::find(all.begin(), all.end(), Connection{&out, &in}) - all.begin());
+            net.disconnect(out, in);
+        }
     }
     std::string from_, to_;
     bool connect_;
+    std::size_t index_ = Network::kAppend;
 };
 
 class SetPropertyCommand : public Command {
@@ -185,14 +192,21 @@ private:
         Property& a = net.findProperty(a_);
         Property& b = net.findProperty(b_);
         if (link) {
-            net.link(a, b);
+            // Undoing an unlink puts the link back where it was in the list.
+            net.link(a, b, link_ ? Network::kAppend : index_);
         } else {
+            const auto& all = net.links();
+            auto it = std::find_if(all.begin(), all.end(), [&](const PropertyLink& l) {
+                return (l.a == &a && l.b == &b) || (l.a == &b && l.b == &a);
+            });
+            index_ = std::size_t(it - all.begin());
             net.unlink(a, b);
             if (link_) b.fromString(bValue_);
         }
     }
     std::string a_, b_, bValue_;
     bool link_;
+    std::size_t index_ = Network::kAppend;
 };
 
 void setError(std::string* error, const std::string& text) {
@@ -427,14 +441,23 @@ ProcessorSnapshot EditorDocument::snapshot(const Processor& p) const {
     ProcessorSnapshot s;
     s.type = p.info().type;
     s.name = p.name();
+    const auto& all = network_->processors();
+    s.index = std::size_t(std::find_if(all.begin(), all.end(), [&](auto& u) { return u.get() == &p; }) -
+                          all.begin());
     for (auto* prop : p.properties()) s.properties.emplace_back(prop->id(), prop->toString());
     s.metaData = p.metaData();
-    for (auto& c : network_->connections())
-        if (c.from->processor() == &p || c.to->processor() == &p)
-            s.connections.emplace_back(c.from->path(), c.to->path());
-    for (auto& l : network_->links())
-        if (l.a->processor() == &p || l.b->processor() == &p)
-            s.links.emplace_back(l.a->path(), l.b->path());
+    for (std::size_t i = 0; i < network_->connections().size(); ++i) {
+        const Connection& c = network_->connections()[i];
+        if (c.from->processor() != &p && c.to->processor() != &p) continue;
+        s.connections.emplace_back(c.from->path(), c.to->path());
+        s.connectionIndices.push_back(i);
+    }
+    for (std::size_t i = 0; i < network_->links().size(); ++i) {
+        const PropertyLink& l = network_->links()[i];
+        if (l.a->processor() != &p && l.b->processor() != &p) continue;
+        s.links.emplace_back(l.a->path(), l.b->path());
+        s.linkIndices.push_back(i);
+    }
     return s;
 }
 
@@ -443,11 +466,14 @@ void EditorDocument::restore(const ProcessorSnapshot& s) {
     for (auto& [id, value] : s.properties)
         if (Property* prop = p->property(id)) prop->fromString(value);
     p->metaData() = s.metaData;
-    network_->addProcessor(std::move(p), s.name);
-    for (auto& [from, to] : s.connections)
-        network_->connect(outportAt(*network_, from), inportAt(*network_, to));
-    for (auto& [a, b] : s.links)
-        network_->link(network_->findProperty(a), network_->findProperty(b));
+    // Back where they were: ascending indices, each insert making room for the next.
+    network_->addProcessor(std::move(p), s.name, s.index);
+    for (std::size_t i = 0; i < s.connections.size(); ++i)
+        network_->connect(outportAt(*network_, s.connections[i].first),
+                          inportAt(*network_, s.connections[i].second), s.connectionIndices[i]);
+    for (std::size_t i = 0; i < s.links.size(); ++i)
+        network_->link(network_->findProperty(s.links[i].first),
+                       network_->findProperty(s.links[i].second), s.linkIndices[i]);
 }
 
 void EditorDocument::layoutMissingPositions(Network& net) {

@@ -25,10 +25,13 @@ namespace lucent::editor {
 struct ProcessorSnapshot {
     std::string type;
     std::string name;
+    std::size_t index = 0;  // in the network's processor list: undo puts it back there
     std::vector<std::pair<std::string, std::string>> properties;  // id -> exact string
     std::vector<std::pair<std::string, std::string>> metaData;
     std::vector<std::pair<std::string, std::string>> connections;  // from path, to path
+    std::vector<std::size_t> connectionIndices;                    // in connections(), ascending
     std::vector<std::pair<std::string, std::string>> links;        // property paths
+    std::vector<std::size_t> linkIndices;                          // in links(), ascending
 };
 
 class EditorDocument : public QObject, public NetworkObserver {

@@ -148,8 +148,9 @@ TEST(EditorDocument, RemoveProcessorRestoresConnectionsLinksAndProperties) {
     EXPECT_EQ(doc.network().processor("raycaster"), nullptr);
     doc.undoStack()->undo();
     doc.undoStack()->undo();
-    // Same content; a restored processor goes to the end of the processor list.
+    // Same content, and the restored processor is back in its place in the list.
     EXPECT_EQ(doc.network().processors().size(), 5u);
+    EXPECT_EQ(doc.network().processors()[3]->name(), "raycaster");
     EXPECT_EQ(doc.network().findProperty("raycaster.samplingRate").toString(), "2");
 }
 
@@ -225,6 +226,36 @@ TEST(EditorDocument, SaveLoadRoundTripKeepsPositionsAndIsByteIdentical) {
     auto second = dir / "second.xml";
     again.save(second);
     EXPECT_EQ(readFile(first), readFile(second));
+    std::filesystem::remove_all(dir);
+}
+
+// Undo puts removed processors, connections and links back where they were in their lists,
+// so a network saved after a deletion and its undo is the same file, byte for byte.
+TEST(EditorDocument, UndoOfADeletionSavesTheSameFile) {
+    auto dir = tempDir();
+    EditorDocument doc(registry());
+    doc.load(showcase());
+    auto before = dir / "before.xml";
+    doc.save(before);
+    auto savedAgain = [&](const char* name) {
+        doc.save(dir / name);
+        return readFile(dir / name);
+    };
+    // Two processors (with five connections and the link) and a connection between others.
+    doc.removeSelection({"raycaster", "tf"}, {{"source.volume", "eep.volume"}});
+    ASSERT_EQ(doc.network().processor("raycaster"), nullptr);
+    ASSERT_EQ(doc.network().connections().size(), 0u);
+    doc.undoStack()->undo();
+    EXPECT_EQ(savedAgain("selection.xml"), readFile(before));
+    // The first processor alone, and a connection and the link, each undone.
+    ASSERT_TRUE(doc.removeProcessor("source"));
+    doc.undoStack()->undo();
+    EXPECT_EQ(savedAgain("first.xml"), readFile(before));
+    ASSERT_TRUE(doc.disconnectPorts("source.volume", "eep.volume"));
+    ASSERT_TRUE(doc.unlinkProperties("eep.camera", "raycaster.camera"));
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    EXPECT_EQ(savedAgain("connection.xml"), readFile(before));
     std::filesystem::remove_all(dir);
 }
 
