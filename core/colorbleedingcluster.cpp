@@ -1,7 +1,5 @@
 #include "core/colorbleedingcluster.h"
 
-#include "core/reference/referencecache.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +15,7 @@
 #include "core/fileutil.h"
 #include "core/reference/referencecache.h"
 #include "core/reference/referencehash.h"
+#include "core/reference/referencerenderer.h"
 #include "core/scene.h"
 #include "core/strutil.h"
 #include "core/volume.h"
@@ -105,7 +104,7 @@ std::vector<std::uint16_t> localHistogramsCpu(const Volume& volume, const LocalH
                         dst[b] = std::uint16_t(std::lround(std::clamp(h[b] / total, 0.0f, 1.0f) * 65535.0f));
                 }
     };
-    int n = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    int n = threads > 0 ? threads : defaultReferenceThreads();
     // About 16 batches of slices, each split over the threads, so progress comes from here.
     const int batch = std::max(1, (g.z + 15) / 16);
     for (int z = 0; z < g.z; z += batch) {

@@ -23,6 +23,12 @@ std::string formatVec(const glm::vec2& v) { return formatFloat(v.x) + " " + form
 std::string formatVec(const glm::vec3& v) {
     return formatFloat(v.x) + " " + formatFloat(v.y) + " " + formatFloat(v.z);
 }
+std::string formatSize(const glm::ivec3& d) {
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+}
+
+std::string formatSize(const glm::ivec2& d) { return std::to_string(d.x) + "x" + std::to_string(d.y); }
+
 std::string formatVec(const glm::vec4& v) {
     return formatFloat(v.x) + " " + formatFloat(v.y) + " " + formatFloat(v.z) + " " +
            formatFloat(v.w);

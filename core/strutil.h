@@ -15,6 +15,9 @@ std::string formatDouble(double v);
 std::string formatVec(const glm::vec2& v);
 std::string formatVec(const glm::vec3& v);
 std::string formatVec(const glm::vec4& v);
+/// Sizes in messages: "181x217x181", "512x512".
+std::string formatSize(const glm::ivec3& d);
+std::string formatSize(const glm::ivec2& d);
 
 /// Strict parsers: the whole string (trimmed) must be a number. Throw ValueError naming
 /// `what` (e.g. "property 'rc.samplingRate'") and the offending text.

@@ -138,7 +138,7 @@ void Raycaster::initialize(ProcessContext&) { empty_ = std::make_unique<VertexAr
 std::map<std::string, std::string> Raycaster::shaderDefines() const {
     std::map<std::string, std::string> d;
     if (countSamples.get()) d["COUNT_SAMPLES"] = "1";
-    if (emptySpaceSkipping.get() && skippingAllowed()) d["SKIP_EMPTY"] = "1";
+    if (skipping()) d["SKIP_EMPTY"] = "1";
     if (needsGradients()) {
         if (gradient.get() == "precomputed") d["GRADIENT_PRECOMPUTED"] = "1";
         else d["GRADIENT_METHOD"] = gradientMethodDefine(gradient.get());
@@ -170,22 +170,17 @@ Raycaster::Inputs Raycaster::gatherInputs() const {
             throw Error("gradient is 'precomputed' but the gradients inport has no data "
                         "(connect a GradientPrecompute)");
         if (in.gradients->dims != vol.dims())
-            throw Error("precomputed gradients are " + std::to_string(in.gradients->dims.x) + "x" +
-                        std::to_string(in.gradients->dims.y) + "x" +
-                        std::to_string(in.gradients->dims.z) + " but the volume is " +
-                        std::to_string(vol.dims().x) + "x" + std::to_string(vol.dims().y) + "x" +
-                        std::to_string(vol.dims().z));
+            throw Error("precomputed gradients are " + formatSize(in.gradients->dims) +
+                        " but the volume is " + formatSize(vol.dims()));
     }
     if (mode == "colorBleeding" && !(in.colorBleeding = colorBleeding.data()))
         throw Error("shading is 'colorBleeding' but the colorBleeding inport has no data "
                     "(connect a ColorBleeding)");
     if (in.colorBleeding && in.colorBleeding->histograms &&
         in.colorBleeding->histograms->volumeDims != vol.dims()) {
-        glm::ivec3 d = in.colorBleeding->histograms->volumeDims;
-        throw Error("the color-bleeding data were computed for a " + std::to_string(d.x) + "x" +
-                    std::to_string(d.y) + "x" + std::to_string(d.z) + " volume but the volume is " +
-                    std::to_string(vol.dims().x) + "x" + std::to_string(vol.dims().y) + "x" +
-                    std::to_string(vol.dims().z) + " (feed LocalHistograms the raycaster's volume)");
+        throw Error("the color-bleeding data were computed for a " +
+                    formatSize(in.colorBleeding->histograms->volumeDims) + " volume but the volume is " +
+                    formatSize(vol.dims()) + " (feed LocalHistograms the raycaster's volume)");
     }
     const std::string shadowMode = shadows.get();
     if (shadowMode != "none" && !shaded)
@@ -242,7 +237,7 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
     program.setUniform("background", background.get());
     program.setUniform("textureToClip", frame.textureToClip());
     program.setUniform("volumeToTF", volumeTextureToTF(vol));
-    if (emptySpaceSkipping.get() && skippingAllowed()) occupancy_.bind(program);
+    if (skipping()) occupancy_.bind(program);
     if (needsGradients()) {
         setGradientUniforms(program, frame, vol.dims());
         program.setUniform("tfTexelSize", 1.0f / float(TransferFunction::kTableSize));
@@ -284,7 +279,7 @@ void Raycaster::bindInputs(const Inputs& in) const {
 }
 
 void Raycaster::updateOccupancy(const Inputs& in) {
-    if (!emptySpaceSkipping.get() || !skippingAllowed()) return;
+    if (!skipping()) return;
     // Samples that read their value from float16 gradient texels may land that much outside
     // a brick's range (in TF coordinates).
     double margin = 1e-4;

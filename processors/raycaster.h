@@ -140,6 +140,8 @@ protected:
     /// -1; and whether skipping is safe at all for its hit criterion.
     virtual double skipIsoValue() const { return -1.0; }
     virtual bool skippingAllowed() const { return true; }
+    /// Whether this frame skips empty space: the property on, and allowed.
+    bool skipping() const { return emptySpaceSkipping.get() && skippingAllowed(); }
     /// Makes the occupancy of the bricks for this frame's volume and transfer function
     /// (OccupancyCache: a camera move re-uses it), bound to unit 15 by setUniforms.
     void updateOccupancy(const Inputs& in);

@@ -436,10 +436,13 @@ void main() {
                 firstP = p;
                 hit = true;
             }
-#if SHADING && GRADIENT_CARRIES_VALUE
-            c.rgb = shade(c.rgb, p, worldStart + worldDir * s, precomputedGradient(texel, intensity));
-#elif SHADING
-            c.rgb = shade(c.rgb, p, worldStart + worldDir * s, gradientAt(p, intensity));
+#if SHADING
+#if GRADIENT_CARRIES_VALUE
+            vec3 g = precomputedGradient(texel, intensity);  // the texel already fetched
+#else
+            vec3 g = gradientAt(p, intensity);
+#endif
+            c.rgb = shade(c.rgb, p, worldStart + worldDir * s, g);
 #endif
             compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
             if (acc.a >= ertThreshold) {

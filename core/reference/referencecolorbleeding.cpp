@@ -6,6 +6,7 @@
 
 #include "core/colorbleedingdata.h"
 #include "core/error.h"
+#include "core/reference/referencerenderer.h"
 #include "core/scene.h"
 #include "core/transferfunction.h"
 #include "core/volume.h"
@@ -54,7 +55,7 @@ ReferenceLocalHistograms referenceLocalHistograms(const Volume& volume, const Lo
                     for (int b = 0; b < bins; ++b) dst[b] = h[b] / total;
                 }
     };
-    int n = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    int n = threads > 0 ? threads : defaultReferenceThreads();
     n = std::clamp(n, 1, g.z);
     std::vector<std::thread> pool;
     for (int t = 0; t < n; ++t) pool.emplace_back(slab, g.z * t / n, g.z * (t + 1) / n);
