@@ -67,21 +67,5 @@ vec3 shadeColorBleeding(vec3 c, vec3 gWorld, float gLength, vec3 x, float visibi
         yuv.yz = mix(yuv.yz, rgbToYuv(environmentColor).yz, w);
         albedo = max(yuvToRgb(yuv), vec3(0.0));
     }
-    vec3 color = vec3(0.0);
-#if SHADE_AMBIENT
-    color += ka * albedo * lightAmbient * open;
-#endif
-    if (gLength < ZERO_GRADIENT) return color;  // no surface: ambient only
-    SurfaceLight s = surfaceLight(gWorld, x, visibility);  // as shadeBlinnPhong
-    vec3 N = s.N, L = s.L, V = s.V;
-    float att = s.att;
-#if SHADE_DIFFUSE
-    color += att * kd * albedo * lightDiffuse * min(open, max(dot(N, L), 0.0));
-#endif
-#if SHADE_SPECULAR
-    vec3 h = V + L;
-    vec3 H = length(h) < 1e-6 ? N : normalize(h);
-    color += att * ks * lightSpecular * safePow(dot(N, H), shininess) * open;
-#endif
-    return color;
+    return shadeBlinnPhongOpen(albedo, gWorld, gLength, x, visibility, open);
 }

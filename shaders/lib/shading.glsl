@@ -77,26 +77,34 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
     return s;
 }
 
-// c: transfer-function color; gradWorld: world-space gradient (pointing to higher values);
-// gradLength: gradient length in voxel units; x: world position of the sample; visibility:
-// the light's visibility at the sample in [0,1] (lib/shadows.glsl; 1 without shadows), which
-// scales the diffuse and specular terms.
-vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility) {
+// Blinn-Phong where only the fraction `open` in [0,1] of the surroundings lets light in (the
+// local occlusion of lib/colorbleeding.glsl; 1 for plain Blinn-Phong): the ambient and
+// specular terms scale with it, the diffuse cosine is limited to it.
+vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility,
+                         float open) {
     vec3 color = vec3(0.0);
 #if SHADE_AMBIENT
-    color += ka * c * lightAmbient;
+    color += ka * c * lightAmbient * open;
 #endif
     if (gradLength < ZERO_GRADIENT) return color;  // no surface: ambient only
     SurfaceLight s = surfaceLight(gradWorld, x, visibility);
     vec3 N = s.N, L = s.L, V = s.V;
     float att = s.att;
 #if SHADE_DIFFUSE
-    color += att * kd * c * lightDiffuse * max(dot(N, L), 0.0);
+    color += att * kd * c * lightDiffuse * min(open, max(dot(N, L), 0.0));
 #endif
 #if SHADE_SPECULAR
     vec3 h = V + L;
     vec3 H = length(h) < 1e-6 ? N : normalize(h);
-    color += att * ks * lightSpecular * safePow(dot(N, H), shininess);
+    color += att * ks * lightSpecular * safePow(dot(N, H), shininess) * open;
 #endif
     return color;
+}
+
+// c: transfer-function color; gradWorld: world-space gradient (pointing to higher values);
+// gradLength: gradient length in voxel units; x: world position of the sample; visibility:
+// the light's visibility at the sample in [0,1] (lib/shadows.glsl; 1 without shadows), which
+// scales the diffuse and specular terms.
+vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility) {
+    return shadeBlinnPhongOpen(c, gradWorld, gradLength, x, visibility, 1.0);
 }
