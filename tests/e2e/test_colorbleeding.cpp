@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -108,7 +109,9 @@ TEST_F(ColorBleedingTest, ClusteredEnvironmentMatchesExactReference) {
 
 // The compute shaders (device gpu) and the CPU threads (device cpu, what auto takes on
 // llvmpipe) compute the same model: with every distinct histogram its own cluster both are
-// exact up to the 16-bit quantization; clustered, both stay under the same bound.
+// exact up to the 16-bit quantization; clustered, both stay under the same bound. Unclustered,
+// every cell's histogram is the same on both paths (cluster ids aside): measured 3.2e-6 apart,
+// bound one 16-bit step.
 TEST_F(ColorBleedingTest, GpuAndCpuPathsAgree) {
     BleedingScene s(cornell(24));
     s.lh->radius.set(3.0f);
@@ -119,9 +122,25 @@ TEST_F(ColorBleedingTest, GpuAndCpuPathsAgree) {
         s.lh->clusters.set(clusters);
         auto exact = referenceLocalHistograms(volume, s.lh->params());
         auto env = referenceEnvironment(exact, *s.scene->tf->tf.data());
+        std::vector<float> gpuCells;  // per cell its representative histogram, device gpu
         for (const char* device : {"gpu", "cpu"}) {
             s.lh->device.set(device);
             auto rep = s.scene->run();
+            const LocalHistogramData& d = *s.lh->histograms.data();
+            std::vector<float> cells;
+            for (std::uint16_t id : d.cellClusters)
+                cells.insert(cells.end(), d.representatives.begin() + std::ptrdiff_t(id) * d.bins,
+                             d.representatives.begin() + std::ptrdiff_t(id + 1) * d.bins);
+            if (gpuCells.empty()) {
+                gpuCells = cells;
+            } else if (clusters == 4096) {
+                ASSERT_EQ(cells.size(), gpuCells.size());
+                double worst = 0.0;
+                for (std::size_t i = 0; i < cells.size(); ++i)
+                    worst = std::max(worst, double(std::abs(cells[i] - gpuCells[i])));
+                std::printf("  per-cell histograms, cpu against gpu: max %.2e\n", worst);
+                EXPECT_LE(worst, 1.0 / 65535.0);
+            }
             EXPECT_EQ(rep.find("histograms")->stats.at("gpu"), std::string(device) == "gpu" ? 1.0 : 0.0);
             ColorBleedingError e = compareColorBleeding(*s.lh->histograms.data(), env, *s.scene->tf->tf.data());
             std::printf("%s n_c %d: RMSE E %.2e O %.2e\n", device, clusters, e.rmseColor, e.rmseOcclusion);

@@ -1,8 +1,10 @@
 // Extreme cases of color bleeding (issue: ColorBleeding): a radius under one voxel, a radius
 // larger than the volume, a transfer function with zero alpha everywhere, a constant volume
-// and non-finite voxels. Each runs LocalHistograms + ColorBleeding + Raycaster on the GPU and
-// checks the clustered environment against the exact CPU reference, finite pixels and no
-// evaluation error.
+// and non-finite voxels. Each runs LocalHistograms (device auto: CPU threads on llvmpipe, the
+// compute shaders on a GPU) + ColorBleeding + Raycaster and checks the clustered environment
+// against the exact CPU reference, finite pixels and no evaluation error. The reference shares
+// the binning and the NaN rule with the CPU path, so these catch quantization, clustering and
+// rendering faults; GpuAndCpuPathsAgree (e2e) holds the two devices to each other.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,8 +85,9 @@ TEST(ColorBleedingStability, RadiusLargerThanTheVolume) {
     // r = 20 voxels on a 10^3 volume: every cell sees the whole volume, weighted by distance.
     Result r = run(sphere(10), 20.0f, kTF, 64);
     EXPECT_EQ(r.histograms->cellCount(), 1000u);
-    EXPECT_LT(r.error.rmseColor, 1e-3);  // measured 6e-6: 37 distinct histograms, all kept
-    EXPECT_LT(r.error.rmseOcclusion, 1e-3);
+    // Measured 6e-6: 37 distinct histograms, all kept; the exact cases' bound.
+    EXPECT_LT(r.error.rmseColor, 1e-4);
+    EXPECT_LT(r.error.rmseOcclusion, 1e-4);
 }
 
 TEST(ColorBleedingStability, ZeroAlphaEverywhereGivesZeroOcclusionNotNaN) {
