@@ -6,19 +6,30 @@
 namespace lucent {
 
 RenderTarget::RenderTarget(glm::ivec2 size, GLenum colorFormat, int colorCount)
+    : RenderTarget(size, colorFormat, colorCount, Depth::Texture) {}
+
+RenderTarget::RenderTarget(glm::ivec2 size, GLenum colorFormat, int colorCount, Depth depth)
     : size_(size), colorFormat_(colorFormat), colors_(static_cast<std::size_t>(colorCount)) {
     if (colorCount < 1 || colorCount > 8) throw Error("a render target has 1 to 8 color attachments");
-    allocate();
+    allocate(depth == Depth::Texture);
 }
 
-void RenderTarget::allocate() {
+const Texture2D& RenderTarget::depth() const {
+    if (!depth_) throw Error("this render target has no depth texture");
+    return *depth_;
+}
+
+void RenderTarget::allocate(bool withDepth) {
     if (size_.x < 1 || size_.y < 1) throw Error("render target size must be positive");
     for (std::size_t i = 0; i < colors_.size(); ++i) {
         colors_[i] = std::make_unique<Texture2D>(size_, colorFormat_);
         fbo_.attachColor(static_cast<int>(i), *colors_[i]);
     }
-    depth_ = std::make_unique<Texture2D>(size_, GL_DEPTH_COMPONENT32F);
-    fbo_.attachDepth(*depth_);
+    depth_.reset();
+    if (withDepth) {
+        depth_ = std::make_unique<Texture2D>(size_, GL_DEPTH_COMPONENT32F);
+        fbo_.attachDepth(*depth_);
+    }
     fbo_.setDrawBuffers(static_cast<int>(colors_.size()));
     fbo_.checkComplete();
 }
@@ -26,7 +37,7 @@ void RenderTarget::allocate() {
 bool RenderTarget::resize(glm::ivec2 size) {
     if (size == size_) return false;
     size_ = size;
-    allocate();
+    allocate(depth_ != nullptr);
     return true;
 }
 
@@ -38,7 +49,7 @@ void RenderTarget::clear(const glm::vec4& c) const {
     for (std::size_t i = 0; i < colors_.size(); ++i)
         glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, static_cast<GLint>(i), &c[0]);
     float one = 1.0f;
-    glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
+    if (depth_) glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
 }
 
 Image RenderTarget::readImage(int i) const {

@@ -1,5 +1,6 @@
 #pragma once
-// An image on the GPU: float color (RGBA32F by default) plus a depth texture, in one FBO.
+// An image on the GPU: float color (RGBA32F by default) plus a depth texture, in one FBO;
+// or color only, where nothing depth-tests against it.
 #include <memory>
 #include <vector>
 
@@ -16,12 +17,16 @@ struct Image;
 class RenderTarget {
 public:
     explicit RenderTarget(glm::ivec2 size, GLenum colorFormat = GL_RGBA32F, int colorCount = 1);
+    enum class Depth { Texture, None };
+    /// Depth::None: color attachments only (no depth texture; depth() throws).
+    RenderTarget(glm::ivec2 size, GLenum colorFormat, int colorCount, Depth depth);
 
     glm::ivec2 size() const { return size_; }
     int colorCount() const { return static_cast<int>(colors_.size()); }
     GLenum colorFormat() const { return colorFormat_; }
     const Texture2D& color(int i = 0) const { return *colors_.at(i); }
-    const Texture2D& depth() const { return *depth_; }
+    bool hasDepth() const { return depth_ != nullptr; }
+    const Texture2D& depth() const;
     const Framebuffer& framebuffer() const { return fbo_; }
 
     /// Reallocates when the size differs; returns true if it did.
@@ -36,7 +41,7 @@ public:
     Image readImage(int i = 0) const;
 
 private:
-    void allocate();
+    void allocate(bool withDepth);
     glm::ivec2 size_;
     GLenum colorFormat_;
     std::vector<std::unique_ptr<Texture2D>> colors_;

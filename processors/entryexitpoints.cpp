@@ -49,8 +49,11 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     auto vol = volume.data();
     glm::ivec2 size = ctx.imageSize;
     if (!entryTarget_) {
-        entryTarget_ = std::make_shared<RenderTarget>(size);
-        exitTarget_ = std::make_shared<RenderTarget>(size);
+        // 16-bit unsigned normalized: the points lie in [0, 1]^3, and 2^-16 of the box is
+        // far below a sample step (at 4096 voxels a sixteenth of a voxel), for half the
+        // memory of RGBA32F. Only the entry points depth-test (the front faces).
+        entryTarget_ = std::make_shared<RenderTarget>(size, kFormat, 1, RenderTarget::Depth::Texture);
+        exitTarget_ = std::make_shared<RenderTarget>(size, kFormat, 1, RenderTarget::Depth::None);
     } else {
         entryTarget_->resize(size);
         exitTarget_->resize(size);

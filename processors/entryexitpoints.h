@@ -11,17 +11,20 @@ namespace lucent {
 class Program;
 
 /// Renders the volume's bounding box as seen by the camera: entry (front faces) and exit
-/// (back faces) texture coordinates in float render targets, alpha 1 where a ray exists.
+/// (back faces) texture coordinates in render targets, alpha 1 where a ray exists.
 /// Where the near plane cuts the box (camera inside the volume), entry points lie on the near
 /// plane, so rays start at the camera.
 /// Inport   volume: the volume whose box is the proxy geometry.
-/// Outports entry, exit: RGBA32F, rgb = texture coordinate, a = 1 on valid rays.
+/// Outports entry, exit: RGBA16 (unsigned normalized, kFormat), rgb = texture coordinate in
+///          [0, 1], a = 1 on valid rays; only entry has a depth texture.
 /// Properties:
 ///   camera  the view (link it with the raycaster's camera).
 class EntryExitPoints : public Processor {
     LUCENT_PROCESSOR(EntryExitPoints, "EntryExitPoints", "Rendering",
                      "Ray entry and exit points of the volume's box, near-plane clipped")
 public:
+    /// The entry and exit points' color format.
+    static constexpr GLenum kFormat = GL_RGBA16;
     EntryExitPoints();
     void initialize(ProcessContext& ctx) override;
     void process(ProcessContext& ctx) override;

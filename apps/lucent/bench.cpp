@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "apps/lucent/cli.h"
 #include "apps/lucent/frames.h"
@@ -18,6 +19,7 @@
 #include "core/networkxml.h"
 #include "core/properties.h"
 #include "core/setspec.h"
+#include "core/volume.h"
 
 namespace lucent::cli {
 
@@ -31,9 +33,9 @@ const char* kBenchHelp =
     "Times NETWORK's frames: each frame re-runs what a camera move re-runs (or what --orbit\n"
     "and --light-orbit change) up to the sinks' inputs, so files are not written. Warm-up\n"
     "frames are left out; medians and the 10%-90% spread are reported per configuration and\n"
-    "per processor, with the GPU memory the processors hold. The --vary configurations are\n"
-    "all set up first and their timed frames interleaved, so their ratios hold on a busy\n"
-    "machine.\n"
+    "per processor, with the GPU memory the processors hold and its ratio to the bytes of\n"
+    "the volumes the network loads. The --vary configurations are all set up first and\n"
+    "their timed frames interleaved, so their ratios hold on a busy machine.\n"
     "\n"
     "options:\n"
     "  --size WxH                image size (default: the network's)\n"
@@ -53,7 +55,7 @@ const char* kBenchHelp =
     "\n"
     "JSON: network, gl, renderer, size, frames, warmup, orbit_deg, light_orbit_deg, configs[\n"
     "{values{PROC.PROP: V}, frame_ms_median, frame_ms_p10, frame_ms_p90, gpu_ms_median,\n"
-    "samples, samples_per_s, gpu_bytes, processors[{name, type, runs, cpu_ms, gpu_ms,\n"
+    "samples, samples_per_s, gpu_bytes, volume_bytes, processors[{name, type, runs, cpu_ms, gpu_ms,\n"
     "gpu_bytes, stats}], error}].\n";
 
 constexpr int kMaxFrames = 100000;
@@ -75,8 +77,22 @@ struct ConfigResult {
     double samples = std::nan("");
     double samplesPerSecond = std::nan("");
     std::int64_t gpuBytes = 0;
+    std::int64_t volumeBytes = 0;  // the volumes on the network's outports, each once
     std::string error;
 };
+
+/// Bytes of the distinct volumes the network's processors put out (host copies; the GPU
+/// holds the same bytes per volume texture).
+std::int64_t volumeBytesOf(const Network& net) {
+    std::set<const Volume*> seen;
+    std::int64_t bytes = 0;
+    for (auto& p : net.processors())
+        for (auto* out : p->outports())
+            if (auto* v = dynamic_cast<Outport<Volume>*>(out))
+                if (auto data = v->data(); data && seen.insert(data.get()).second)
+                    bytes += static_cast<std::int64_t>(data->byteSize());
+    return bytes;
+}
 
 std::string ms(double v) {
     if (!std::isfinite(v)) return "-";
@@ -226,6 +242,7 @@ int benchCommand(Args& args) {
         // The first evaluation runs everything the frames need (sources, caches).
         EvaluationReport first = l.ev->evaluate(l.plan.targets);
         if (!first.ok()) r.error = first.errors.front();
+        r.volumeBytes = volumeBytesOf(*l.net);
         for (int f = 0; f < warmup; ++f) step(c, false);
     }
     for (int f = 0; f < frames; ++f) {
@@ -274,6 +291,7 @@ int benchCommand(Args& args) {
         w.key("samples").value(r.samples);
         w.key("samples_per_s").value(r.samplesPerSecond);
         w.key("gpu_bytes").value(static_cast<long long>(r.gpuBytes));
+        w.key("volume_bytes").value(static_cast<long long>(r.volumeBytes));
         w.key("processors").beginArray();
         for (std::size_t i = 0; i < r.order.size(); ++i) {
             ProcessorTimes& t = r.perProcessor[r.order[i]];
@@ -319,6 +337,9 @@ int benchCommand(Args& args) {
                         ms(median(r.frameMs)).c_str(), ms(quantile(r.frameMs, 0.1)).c_str(),
                         ms(quantile(r.frameMs, 0.9)).c_str(), ms(median(r.gpuMs)).c_str(),
                         double(r.gpuBytes) / 1048576.0);
+            if (r.volumeBytes > 0)
+                std::printf(" (%.2fx the volumes' %.1f MB)", double(r.gpuBytes) / double(r.volumeBytes),
+                            double(r.volumeBytes) / 1048576.0);
             if (std::isfinite(r.samplesPerSecond))
                 std::printf(", %.1f M samples/s", r.samplesPerSecond / 1e6);
             std::printf("\n  %-18s %-20s %5s %10s %10s %10s\n", "processor", "type", "runs",

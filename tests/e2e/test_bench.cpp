@@ -1,6 +1,7 @@
 // `lucent bench`: what it times, what it re-runs, its JSON, and its refusals.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <regex>
 #include <string>
 
@@ -60,6 +61,22 @@ TEST(BenchTest, LightOrbitRebuildsShadowCachesAndCameraOrbitDoesNot) {
     auto light = runLucent(base + " --light-orbit 10");
     ASSERT_EQ(light.exitCode, 0) << light.out;
     EXPECT_EQ(runsOf(light.out, "shadowvolume"), std::vector<int>{3}) << light.out;
+}
+
+// Issue #10's memory goal: the full-feature network (Phong, shadow volume, empty-space
+// skipping, 512^2) holds at most 3x the volume's bytes on the GPU, the MRI included (it is
+// small next to its render targets: 3.6x while the entry and exit points were RGBA32F).
+TEST(BenchTest, FullFeatureNetworkHoldsAtMostThreeTimesTheVolume) {
+    auto r = runLucent("bench " + network("shadows-volume.xml") + " --frames 1 --warmup 0 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex("\"gpu_bytes\":([0-9]+),\"volume_bytes\":([0-9]+)")))
+        << r.out;
+    const double gpu = std::stod(m[1].str()), volume = std::stod(m[2].str());
+    EXPECT_EQ(volume, 181.0 * 217 * 181) << "the MRI's 8-bit voxels, counted once";
+    std::printf("  GPU memory %.0f bytes, %.2fx the volume\n", gpu, gpu / volume);
+    EXPECT_LE(gpu, 3.0 * volume);
+    EXPECT_GE(gpu, volume) << "the volume texture itself is held";
 }
 
 TEST(BenchTest, WritesItsJsonToAFile) {

@@ -206,8 +206,8 @@ TEST(FaultTest, MemoryBudgetsRefuseWhatDoesNotFitNamingTheProcessor) {
     r = runLucent("run " + network("procedural-cube.xml") + " --output " + quoted(dir) +
                   " --size 1024x1024 --gpu-memory-budget 8M");
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(contains(r.out, "'eep' (EntryExitPoints) failed in process: a 2D 1024x1024 GL_RGBA32F texture "
-                                "needs 16777216 bytes (16.0 MiB) of GPU memory"))
+    EXPECT_TRUE(contains(r.out, "'eep' (EntryExitPoints) failed in process: a 2D 1024x1024 GL_RGBA16 texture "
+                                "needs 8388608 bytes (8.00 MiB) of GPU memory"))
         << r.out;
     EXPECT_TRUE(listing(dir).empty());
 
@@ -238,15 +238,15 @@ TEST(FaultTest, JsonReportsGpuBytesPerProcessorAndTheBudgets) {
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_TRUE(contains(r.out, "\"memory_budget_bytes\":2147483648")) << r.out;
     EXPECT_TRUE(contains(r.out, "\"gpu_memory_budget_bytes\":1073741824")) << r.out;
-    // EntryExitPoints holds two 64x64 RGBA32F targets with depth: 2 * 64*64*(16+4) bytes, plus
-    // its box geometry.
+    // EntryExitPoints holds two 64x64 RGBA16 targets, the entry one with a 32-bit depth:
+    // 64*64*(8+4 + 8) bytes, plus its box geometry.
     auto at = r.out.find("\"name\":\"eep\"");
     ASSERT_NE(at, std::string::npos) << r.out;
     auto bytesAt = r.out.find("\"gpu_bytes\":", at);
     ASSERT_NE(bytesAt, std::string::npos) << r.out;
     long long bytes = std::stoll(r.out.substr(bytesAt + 12));
-    EXPECT_GE(bytes, 2 * 64 * 64 * 20);
-    EXPECT_LT(bytes, 2 * 64 * 64 * 20 + 65536);
+    EXPECT_GE(bytes, 64 * 64 * 20);
+    EXPECT_LT(bytes, 64 * 64 * 20 + 65536);
     fs::remove_all(dir);
 }
 

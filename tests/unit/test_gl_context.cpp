@@ -7,11 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/gl/glbuffer.h"
 #include "core/gl/glcontext.h"
 #include "core/gl/glframebuffer.h"
 #include "core/gl/glprogram.h"
 #include "core/gl/gltexture.h"
+#include "core/rendertarget.h"
 
 using namespace lucent;
 
@@ -232,6 +234,48 @@ TEST_P(GLContextTest, GpuMemoryAccounting) {
         EXPECT_EQ(gpuBytesAllocated() - before, 4096 + 10 + 128);
     }
     EXPECT_EQ(gpuBytesAllocated(), before);
+}
+
+// A render target without depth (EntryExitPoints' exit points) holds its color texture only,
+// stays depth-less through a resize, clears and draws, and says so when asked for depth.
+TEST_P(GLContextTest, RenderTargetWithoutDepth) {
+    const std::int64_t before = gpuBytesAllocated();
+    {
+        RenderTarget withDepth({8, 4}, GL_RGBA16, 1);
+        EXPECT_TRUE(withDepth.hasDepth());
+        EXPECT_EQ(gpuBytesAllocated() - before, 8 * 4 * (8 + 4));
+    }
+    RenderTarget t({8, 4}, GL_RGBA16, 1, RenderTarget::Depth::None);
+    EXPECT_FALSE(t.hasDepth());
+    EXPECT_EQ(gpuBytesAllocated() - before, 8 * 4 * 8);
+    EXPECT_TRUE(t.resize({16, 2}));
+    EXPECT_FALSE(t.hasDepth());
+    EXPECT_EQ(gpuBytesAllocated() - before, 16 * 2 * 8);
+    try {
+        (void)t.depth();
+        FAIL() << "expected Error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no depth texture"), std::string::npos) << e.what();
+    }
+    t.clear({0.0f, 0.25f, 0.5f, 1.0f});
+    auto cleared = t.color().readFloats(4);
+    // 16-bit normalized: 0.25 and 0.5 come back as the nearest of k / 65535.
+    for (std::size_t i = 0; i < cleared.size(); i += 4) {
+        ASSERT_EQ(cleared[i], 0.0f);
+        ASSERT_NEAR(cleared[i + 1], 0.25f, 0.5f / 65535.0f);
+        ASSERT_NEAR(cleared[i + 2], 0.5f, 0.5f / 65535.0f);
+        ASSERT_EQ(cleared[i + 3], 1.0f);
+    }
+    Program prog({{GL_VERTEX_SHADER, kFullscreenVert, "fullscreen.vert"},
+                  {GL_FRAGMENT_SHADER, kSolidFrag, "solid.frag"}});
+    prog.setUniform("uColor", glm::vec4(1.0f, 0.0f, 1.0f, 1.0f));
+    t.activate();
+    VertexArray vao;
+    vao.bind();
+    prog.use();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    RenderTarget::deactivate();
+    expectAllTexels(t.color().readFloats(4), {1.0f, 0.0f, 1.0f, 1.0f});
 }
 
 INSTANTIATE_TEST_SUITE_P(GL, GLContextTest,
