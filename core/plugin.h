@@ -9,8 +9,9 @@
 
 #include "core/registry.h"
 
-/// Bumped whenever a change to core's headers breaks binary compatibility with plugins.
-#define LUCENT_PLUGIN_ABI_VERSION 2u
+/// Bumped whenever a change to the installed headers (core, processors) breaks binary
+/// compatibility with plugins: 3 when the Raycaster gained its `lighting` property.
+#define LUCENT_PLUGIN_ABI_VERSION 3u
 
 #define LUCENT_STRINGIFY2(x) #x
 #define LUCENT_STRINGIFY(x) LUCENT_STRINGIFY2(x)

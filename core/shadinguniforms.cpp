@@ -1,5 +1,7 @@
 #include "core/shadinguniforms.h"
 
+#include <algorithm>
+
 #include "core/camera.h"
 #include "core/gl/glprogram.h"
 #include "core/light.h"
@@ -41,6 +43,32 @@ void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial&
                        cam.projection == Camera::Projection::Orthographic ? 1 : 0);
     program.setUniform("eyePosition", cam.eye);
     program.setUniform("viewDirection", glm::normalize(cam.center - cam.eye));
+}
+
+void setDistantShadingUniforms(Program& program, const Light& l, const Camera& cam,
+                               const glm::vec3& centre) {
+    glm::dvec3 c(centre), eye(cam.eye);
+    // An orthographic camera's view vector is the exact shader's, to the bit: where a normal
+    // is edge-on to the view, the two-sided flip turns on the last bit of V.
+    const glm::vec3 axis = cam.center - cam.eye;
+    glm::dvec3 V = glm::length(axis) > 0.0f ? glm::dvec3(-glm::normalize(axis)) : glm::dvec3(0, 0, 1);
+    if (cam.projection != Camera::Projection::Orthographic && glm::length(eye - c) > 1e-12)
+        V = glm::normalize(eye - c);  // a camera on the centre looks along its axis
+    const bool point = l.type == Light::Type::Point;
+    glm::dvec3 toLight = point ? glm::dvec3(l.position) - c : glm::dvec3(l.position);
+    const double d = glm::length(toLight);
+    glm::dvec3 L = d > 1e-12 ? toLight / d : V;  // a light on the centre: lit head-on
+    double att = 1.0;
+    if (point) {
+        glm::dvec3 k(l.attenuation);
+        att = 1.0 / std::max(k.x + k.y * d + k.z * d * d, 1e-12);
+    }
+    glm::dvec3 h = V + L;
+    glm::dvec3 H = glm::length(h) > 1e-6 ? glm::normalize(h) : V;
+    program.setUniform("distantView", glm::vec3(V));
+    program.setUniform("distantLight", glm::vec3(L));
+    program.setUniform("distantHalf", glm::vec3(H));
+    program.setUniform("distantAttenuation", float(att));
 }
 
 void setShadowRayUniforms(Program& program, const Light& l, const glm::mat4& textureToWorld,

@@ -33,6 +33,12 @@ void addShadingDefines(std::map<std::string, std::string>& defines, const Light&
 /// The light, the material and the view of lib/shading.glsl.
 void setShadingUniforms(Program& program, const Light& light, const ShadingMaterial& material,
                         const Camera& camera);
+/// SHADE_DISTANT's uniforms (lib/shading.glsl): the light and the viewer at infinity, seen
+/// from `centre` (world space; the volume's centre): the unit vectors toward the viewer and
+/// the light, their half vector and the light's attenuation at the centre's distance.
+/// Every sample is then lit alike but for its normal, as VTK's fixed-point mapper shades.
+void setDistantShadingUniforms(Program& program, const Light& light, const Camera& camera,
+                               const glm::vec3& centre);
 
 struct ShadowRaySettings {
     float rate = 1.0f;       // samples per voxel length

@@ -15,7 +15,9 @@ GradientPrecompute::GradientPrecompute()
       format("format", "Format", "Storage precision",
              {{"float16", "16-bit float (8 bytes per voxel)"},
               {"float32", "32-bit float (16 bytes per voxel)"},
-              {"snorm8", "8-bit direction and square-root length (4 bytes per voxel)"}},
+              {"snorm8", "8-bit direction and square-root length (4 bytes per voxel)"},
+              {"unorm8", "snorm8's direction in offset binary, with the 8-bit value (4 bytes "
+                         "per voxel, llvmpipe's fast 8-bit fetch)"}},
              "float16",
              InvalidationLevel::InvalidResult),
       carryValue("carryValue", "Carry value",
@@ -35,19 +37,30 @@ GradientPrecompute::GradientPrecompute()
 void GradientPrecompute::process(ProcessContext& ctx) {
     auto vol = volume.data();
     const std::string& f = format.get();
-    const bool packed = f == "snorm8";
-    const GLenum internal = packed ? GL_RGBA8_SNORM : f == "float16" ? GL_RGBA16F : GL_RGBA32F;
+    const bool offsetBinary = f == "unorm8";
+    const bool packed = f == "snorm8" || offsetBinary;
+    const GLenum internal = offsetBinary ? GL_RGBA8
+                            : packed     ? GL_RGBA8_SNORM
+                            : f == "float16" ? GL_RGBA16F
+                                             : GL_RGBA32F;
     std::map<std::string, std::string> defines{
         {"GRADIENT_METHOD", gradientMethodDefine(method.get())},
-        {"GRADIENT_FORMAT", packed ? "rgba8_snorm" : f == "float16" ? "rgba16f" : "rgba32f"}};
+        {"GRADIENT_FORMAT", offsetBinary ? "rgba8"
+                            : packed     ? "rgba8_snorm"
+                            : f == "float16" ? "rgba16f"
+                                             : "rgba32f"}};
     if (packed) defines["GRADIENT_PACKED"] = "1";
+    if (offsetBinary) defines["GRADIENT_OFFSET_BINARY"] = "1";
     auto program = ctx.shaders->program({"", "", "gradientprecompute.comp", defines});
     auto out = std::make_shared<GradientVolume>();
     out->dims = vol->dims();
     out->method = method.get();
     out->packed = packed;
-    out->carriesValue =
-        carryValue.get() && !packed && (f == "float32" || vol->type() == VoxelType::UInt8);
+    out->offsetBinary = offsetBinary;
+    // unorm8's w is an 8-bit volume's value exactly; snorm8's w is the direction's length.
+    out->carriesValue = carryValue.get() &&
+                        (offsetBinary ? vol->type() == VoxelType::UInt8
+                                      : !packed && (f == "float32" || vol->type() == VoxelType::UInt8));
     out->valueError = out->carriesValue && f == "float16" ? 1.0f / 2048.0f : 0.0f;
     program->setUniform("packedScale", GradientVolume::kPackedScale);
     out->texture = std::make_shared<Texture3D>(vol->dims(), internal, GL_RGBA, GL_FLOAT, nullptr);

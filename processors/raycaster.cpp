@@ -71,6 +71,11 @@ Raycaster::Raycaster()
       ambient("ambient", "Ambient", "Ambient term", true, InvalidationLevel::InvalidProgram),
       diffuse("diffuse", "Diffuse", "Diffuse term", true, InvalidationLevel::InvalidProgram),
       specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidProgram),
+      lighting("lighting", "Lighting",
+               "Light and view vectors per sample, or once for the volume's centre",
+               {{"exact", "Per sample: the light and the viewer where they are"},
+                {"distant", "Distant: light and viewer at infinity, seen from the volume's centre"}},
+               "exact", InvalidationLevel::InvalidProgram),
       ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
       kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
       ks("ks", "Specular reflectance", "ks (0 compiles the specular term out)", 1.0f, 0.0f, 1.0f,
@@ -113,7 +118,7 @@ Raycaster::Raycaster()
     addPort(image);
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
-             &specular, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
+             &specular, &lighting, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
              &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &emptySpaceSkipping,
              &countSamples})
         addProperty(*p);
@@ -121,6 +126,7 @@ Raycaster::Raycaster()
     ertThreshold.setQualityKnob();
     gradient.setQualityKnob();
     shadowSamplingRate.setQualityKnob();
+    lighting.setQualityKnob();
 }
 
 bool Raycaster::usesInport(const InportBase& in) const {
@@ -150,6 +156,7 @@ std::map<std::string, std::string> Raycaster::shaderDefines() const {
     d["SHADE_DIFFUSE"] = diffuse.get() ? "1" : "0";
     d["SHADE_SPECULAR"] = specular.get() && ks.get() > 0.0f ? "1" : "0";
     addShadingDefines(d, light.get(), camera.get());
+    if (lighting.get() == "distant") d["SHADE_DISTANT"] = "1";
     if (shadows.get() != "none") d["SHADOW_MODE"] = shadowModeDefine(shadows.get());
     if (shading.get() == "colorBleeding") d["COLOR_BLEEDING"] = "1";
     return d;
@@ -220,6 +227,7 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     if (in.gradients && in.gradients->packed) {
         defines["GRADIENT_PACKED"] = "1";
         defines["GRADIENT_PACKED_SCALE"] = "float(" + formatFloat(GradientVolume::kPackedScale) + ")";
+        if (in.gradients->offsetBinary) defines["GRADIENT_OFFSET_BINARY"] = "1";
     }
     // Shaded samples read value and gradient with one fetch where the texels hold both.
     if (in.gradients && in.gradients->carriesValue && defines.count("SHADING"))
@@ -245,6 +253,9 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
     if (shading.get() == "none") return;
     setShadingUniforms(program, light.get(), {ka.get(), kd.get(), ks.get(), shininess.get()},
                        camera.get());
+    if (lighting.get() == "distant")
+        setDistantShadingUniforms(program, light.get(), camera.get(),
+                                  glm::vec3(frame.textureToWorld * glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)));
     if (shadows.get() != "none")
         setShadowRayUniforms(program, light.get(), frame.textureToWorld,
                              {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});

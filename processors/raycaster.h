@@ -92,6 +92,7 @@ public:
     BoolProperty ambient;
     BoolProperty diffuse;
     BoolProperty specular;
+    OptionProperty lighting;
     FloatProperty ka;
     FloatProperty kd;
     FloatProperty ks;

@@ -10,7 +10,8 @@ Run it with Debian's python3-vtk9 under Xvfb (VTK's render window needs an X dis
     xvfb-run -a -s "-screen 0 1024x1024x24" /usr/bin/python3 scripts/vtk_compare.py
 
 Modes: unshaded DVR and Blinn-Phong DVR (Lucent with central differences per sample, and
-with precomputed gradients as VTK's precomputed normals). Shadows: VTK 9.1 (Debian 12) has no volumetric
+with precomputed gradients as VTK's precomputed normals; then with VTK's own approximations too:
+8-bit normals, light and viewer at infinity). Shadows: VTK 9.1 (Debian 12) has no volumetric
 shadows, so that row quotes the frame time of Lucent's cached shadow volume alone.
 Rounds alternate a VTK frame of every mode with a Lucent bench of every mode, so both see
 the same load; medians are taken over the rounds.
@@ -155,9 +156,9 @@ class VtkScene:
         w.Write()
 
 
-def lucent_bench(lucent, size, network, vary):
-    configs, renderer = benchlib.bench(lucent, network, f"{size}x{size}", 3, "--orbit", "10",
-                                       "--vary", vary)
+def lucent_bench(lucent, size, network, *varies):
+    extra = [arg for v in varies for arg in ("--vary", v)]
+    configs, renderer = benchlib.bench(lucent, network, f"{size}x{size}", 3, "--orbit", "10", *extra)
     return [c["frame_ms_median"] for c in configs], renderer
 
 
@@ -195,7 +196,7 @@ def main():
         print(f"{mode}: " + cmp.stdout.strip().replace("\n", "; "), file=sys.stderr)
 
     vtk_ms = {"unshaded": [], "phong": []}
-    lucent_ms = {"unshaded": [], "phong": [], "precomputed": [], "shadowVolume": []}
+    lucent_ms = {"unshaded": [], "phong": [], "precomputed": [], "approximated": [], "shadowVolume": []}
     renderer = ""
     for r in range(a.rounds):
         for mode, shaded in (("unshaded", False), ("phong", True)):
@@ -204,12 +205,18 @@ def main():
                                                      "raycaster.shading=none,phong")
         lucent_ms["unshaded"].append(none_ms)
         lucent_ms["phong"].append(phong_ms)
-        (pre_ms,), _ = lucent_bench(a.lucent, a.size, PRECOMPUTED, "raycaster.gradient=precomputed")
+        # The product runs (float16, exact), (float16, distant), (unorm8, exact), (unorm8,
+        # distant): the first is the exact shader, the last VTK's approximations.
+        pre, _ = lucent_bench(a.lucent, a.size, PRECOMPUTED, "gradients.format=float16,unorm8",
+                              "raycaster.lighting=exact,distant")
+        pre_ms, approx_ms = pre[0], pre[3]
         lucent_ms["precomputed"].append(pre_ms)
+        lucent_ms["approximated"].append(approx_ms)
         (sv_ms,), _ = lucent_bench(a.lucent, a.size, SHADOWED, "raycaster.shadows=shadowVolume")
         lucent_ms["shadowVolume"].append(sv_ms)
         print(f"round {r + 1}/{a.rounds}: VTK {vtk_ms['unshaded'][-1]:.0f}/{vtk_ms['phong'][-1]:.0f} ms, "
-              f"Lucent {none_ms:.0f}/{phong_ms:.0f}/{pre_ms:.0f}/{sv_ms:.0f} ms", file=sys.stderr)
+              f"Lucent {none_ms:.0f}/{phong_ms:.0f}/{pre_ms:.0f}/{approx_ms:.0f}/{sv_ms:.0f} ms",
+              file=sys.stderr)
 
     med = {k: statistics.median(v) for k, v in list(vtk_ms.items())}
     lmed = {k: statistics.median(v) for k, v in lucent_ms.items()}
@@ -218,6 +225,9 @@ def main():
         ("Blinn-Phong DVR, central differences per sample", med["phong"], lmed["phong"]),
         ("Blinn-Phong DVR, precomputed gradients (VTK: precomputed normals)", med["phong"],
          lmed["precomputed"]),
+        ("Blinn-Phong DVR with VTK's approximations: 8-bit precomputed normals, light and viewer "
+         "at infinity (`gradients.format=unorm8`, `raycaster.lighting=distant`)", med["phong"],
+         lmed["approximated"]),
         ("Phong + shadows (Lucent: cached shadow volume)", None, lmed["shadowVolume"]),
     ]
     lines = [

@@ -1,7 +1,7 @@
 // One gradient per voxel centre, with the same estimators the raycaster uses per sample.
-// GRADIENT_FORMAT is the image format qualifier (rgba16f, rgba32f or rgba8_snorm); with
-// GRADIENT_PACKED (rgba8_snorm) a texel is the direction scaled by sqrt(min(|g| /
-// packedScale, 1)) (core/gradientvolume.h).
+// GRADIENT_FORMAT is the image format qualifier (rgba16f, rgba32f, rgba8_snorm or rgba8);
+// with GRADIENT_PACKED (rgba8_snorm, rgba8) a texel is the direction scaled by sqrt(min(|g| /
+// packedScale, 1)) (core/gradientvolume.h), in offset binary with GRADIENT_OFFSET_BINARY.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 4) in;
 
 #include "lib/sampling.glsl"
@@ -22,8 +22,13 @@ void main() {
     // weights each voxel's direction by the square root of its length (near what
     // interpolating g does), and the square root spends the 8 bits on small gradients.
     float w = sqrt(min(len / packedScale, 1.0));
-    vec4 t = len > 0.0 ? vec4(g / len * w, w) : vec4(0.0);
-    imageStore(gradientImage, v, t);
+    vec3 dir = len > 0.0 ? g / len * w : vec3(0.0);
+#ifdef GRADIENT_OFFSET_BINARY
+    // rgba8: 128 + 127 v in [1, 255], 128 exactly for a zero gradient; w the voxel's value.
+    imageStore(gradientImage, v, vec4((128.0 + 127.0 * dir) / 255.0, texelFetch(volume, v, 0).r));
+#else
+    imageStore(gradientImage, v, vec4(dir, w));
+#endif
 #else
     // w: the volume texture's value at the voxel, so that a raycaster reads value and
     // gradient with one trilinear fetch (core/gradientvolume.h).

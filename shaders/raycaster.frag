@@ -4,11 +4,12 @@
 //   GRADIENT_METHOD      GRADIENT_FORWARD .. GRADIENT_FILTERED_SOBEL (lib/gradients.glsl)
 //   GRADIENT_PRECOMPUTED 1: read gradients from the GradientVolume texture
 //   GRADIENT_PACKED      its texels are RGBA8_SNORM directions scaled by sqrt length
-//                        (GRADIENT_PACKED_SCALE: GradientVolume::kPackedScale)
+//                        (GRADIENT_PACKED_SCALE: GradientVolume::kPackedScale); with
+//                        GRADIENT_OFFSET_BINARY RGBA8 texels, 128 + 127 v (core/gradientvolume.h)
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
 //   GRADIENT_CARRIES_VALUE  1: the gradient texels' w is the volume's value: a shaded
 //                        sample reads value and gradient with one fetch
-//   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (lib/shading.glsl)
+//   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR, SHADE_DISTANT (lib/shading.glsl)
 //   SHADOW_MODE          SHADOW_NONE .. SHADOW_VOLUME (lib/shadows.glsl), with SHADING only
 //   COLOR_BLEEDING       1: shade with lib/colorbleeding.glsl (environment color, occlusion)
 //   RAY_TRACING          1: the RayTracer's passes (docs/raytracing.md), with
@@ -184,7 +185,12 @@ void countSamples(uint n) {
 // coordinate `intensity`.
 vec3 precomputedGradient(vec4 texel, float intensity) {
 #ifdef GRADIENT_PACKED
+#ifdef GRADIENT_OFFSET_BINARY
+    // 128 + 127 v in 8 bits: k / 255 * 255 is k exactly in float, so 128 decodes to 0.
+    vec3 v = clamp((texel.xyz * 255.0 - 128.0) * (1.0 / 127.0), -1.0, 1.0);
+#else
     vec3 v = texel.xyz;
+#endif
     vec3 g = v * (length(v) * GRADIENT_PACKED_SCALE);  // core/gradientvolume.h
 #else
     vec3 g = texel.xyz;

@@ -1,5 +1,8 @@
 // Blinn-Phong shading with distance attenuation (docs/shading-model.md). Terms are compiled
-// in by SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (0 or 1).
+// in by SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (0 or 1). SHADE_DISTANT 1: the light and
+// the viewer at infinity, seen from the volume's centre (the Raycaster's `lighting =
+// distant`): every sample shares one light vector, view vector, half vector and attenuation
+// (core/shadinguniforms.h setDistantShadingUniforms), and only its normal differs.
 #pragma once
 
 #ifndef SHADE_AMBIENT
@@ -25,6 +28,16 @@ uniform float shininess;
 uniform int cameraOrthographic;
 uniform vec3 eyePosition;
 uniform vec3 viewDirection;     // orthographic cameras: the direction rays travel
+
+#ifndef SHADE_DISTANT
+#define SHADE_DISTANT 0
+#endif
+#if SHADE_DISTANT
+uniform vec3 distantView;         // unit vector from the volume's centre toward the viewer
+uniform vec3 distantLight;        // and toward the light
+uniform vec3 distantHalf;         // normalize(distantView + distantLight)
+uniform float distantAttenuation; // the light's attenuation at the centre
+#endif
 
 const float ZERO_GRADIENT = 1e-6;
 
@@ -58,11 +71,17 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
     SurfaceLight s;
 #ifdef SHADE_VIEW_VECTOR
     s.V = SHADE_VIEW_VECTOR;  // the ray tracer's rays: the way back along the ray
+#elif SHADE_DISTANT
+    s.V = distantView;
 #else
     s.V = shadeOrthographic ? -viewDirection : normalize(eyePosition - x);
 #endif
     s.N = -normalize(gradWorld);
     if (dot(s.N, s.V) < 0.0) s.N = -s.N;  // two-sided: boundaries are lit from either side
+#if SHADE_DISTANT
+    s.L = distantLight;
+    s.att = distantAttenuation * visibility;
+#else
     vec3 toLight = shadePointLight ? lightPosition - x : lightPosition;
     float toLightLength = length(toLight);
     s.L = toLightLength > 1e-12 ? toLight / toLightLength : s.N;  // light at the sample
@@ -74,6 +93,7 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
                           1e-12);
     }
     s.att *= visibility;
+#endif
     return s;
 }
 
@@ -94,8 +114,12 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
     color += att * kd * c * lightDiffuse * min(open, max(dot(N, L), 0.0));
 #endif
 #if SHADE_SPECULAR
+#if SHADE_DISTANT && !defined(SHADE_VIEW_VECTOR)
+    vec3 H = distantHalf;
+#else
     vec3 h = V + L;
     vec3 H = length(h) < 1e-6 ? N : normalize(h);
+#endif
     color += att * ks * lightSpecular * safePow(dot(N, H), shininess) * open;
 #endif
     return color;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/gl/gltexture.h"
+#include "core/image/metrics.h"
 #include "core/io/volumeio.h"
 #include "core/reference/gradienterror.h"
 #include "processors/gradientprecompute.h"
@@ -130,10 +131,12 @@ struct PrecomputedScene {
 
 }  // namespace
 
-// The compact format (RGBA8_SNORM: direction scaled by the square root of the length, 4 bytes
-// per voxel) shades nearly like float32 gradients. Its 8-bit normals turn by up to half a
-// degree, which the specular lobe (shininess 20, ks 1) magnifies: measured RMSE 0.019,
-// bound 0.04; it buys half the memory of float16, not speed (docs/performance.md).
+// The compact formats (4 bytes per voxel: the direction scaled by the square root of the
+// length, RGBA8_SNORM or, offset binary with the 8-bit value beside it, RGBA8) shade nearly
+// like float32 gradients. Their 8-bit normals turn by up to half a degree, which the specular
+// lobe (shininess 20, ks 1) magnifies: measured RMSE 0.019 (snorm8) and 0.020 (unorm8),
+// bound 0.04 (docs/performance.md). unorm8 carries an 8-bit volume's value exactly, and a
+// voxel with no gradient is exactly 128 (the decoded zero).
 TEST(ShadingTest, PackedGradientsShadeLikeFloatOnes) {
     PrecomputedScene ps;
     Scene& s = ps.s;
@@ -143,23 +146,57 @@ TEST(ShadingTest, PackedGradientsShadeLikeFloatOnes) {
     pre.format.set("float32");
     s.run();
     Image reference = s.grab->image;
-    pre.format.set("snorm8");
-    s.run();
-    double sq = 0.0;
-    for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
-        ASSERT_TRUE(std::isfinite(s.grab->image.pixels[i]));
-        sq += std::pow(reference.pixels[i] - s.grab->image.pixels[i], 2.0);
+    const std::vector<float> exact = pre.gradients.data()->texture->readFloats(4);
+    for (const char* format : {"snorm8", "unorm8"}) {
+        pre.format.set(format);
+        s.run();
+        double sq = 0.0;
+        for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
+            ASSERT_TRUE(std::isfinite(s.grab->image.pixels[i]));
+            sq += std::pow(reference.pixels[i] - s.grab->image.pixels[i], 2.0);
+        }
+        double rmse = std::sqrt(sq / double(reference.pixels.size()));
+        std::printf("  %s against float32: rmse %.3g\n", format, rmse);
+        EXPECT_LT(rmse, 0.04) << format;
+        EXPECT_GT(rmse, 0.0) << format;  // it is another encoding, really used
+        const GradientVolume& g = *pre.gradients.data();
+        EXPECT_TRUE(g.packed) << format;
+        const bool unorm = std::string(format) == "unorm8";
+        EXPECT_EQ(g.offsetBinary, unorm);
+        EXPECT_EQ(g.carriesValue, unorm) << "the 8-bit volume's value, where w is free";
+        if (!unorm) continue;
+        EXPECT_EQ(g.texture->internalFormat(), GLenum(GL_RGBA8));
+        const std::vector<float> texels = g.texture->readFloats(4);
+        ASSERT_EQ(texels.size(), exact.size());
+        for (std::size_t v = 0; v < texels.size(); v += 4)  // float32's w: the same value
+            ASSERT_EQ(std::lround(texels[v + 3] * 255.0f), std::lround(exact[v + 3] * 255.0f)) << v / 4;
     }
-    double rmse = std::sqrt(sq / double(reference.pixels.size()));
-    std::printf("  snorm8 against float32: rmse %.3g\n", rmse);
-    EXPECT_LT(rmse, 0.04);
-    EXPECT_GT(rmse, 0.0);  // it is another encoding, really used
-    EXPECT_TRUE(pre.gradients.data()->packed);
+    // A binary volume: its plateaus have no gradient, which unorm8 stores as 128 exactly.
+    auto& src = static_cast<VolumeSource&>(*s.source);
+    src.generator.set("cube-in-cube");
+    pre.format.set("float32");
+    s.run();
+    const std::vector<float> flat = pre.gradients.data()->texture->readFloats(4);
+    pre.format.set("unorm8");
+    s.run();
+    const std::vector<float> texels = pre.gradients.data()->texture->readFloats(4);
+    ASSERT_EQ(texels.size(), flat.size());
+    int zeros = 0;
+    for (std::size_t v = 0; v < texels.size(); v += 4) {
+        if (flat[v] != 0.0f || flat[v + 1] != 0.0f || flat[v + 2] != 0.0f) continue;
+        ++zeros;
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(std::lround(texels[v + c] * 255.0f), 128) << v / 4;
+    }
+    EXPECT_GT(zeros, 0);
+    for (float p : s.grab->image.pixels) ASSERT_TRUE(std::isfinite(p));
+    src.voxelType.set("uint16");
+    s.run();
+    EXPECT_FALSE(pre.gradients.data()->carriesValue) << "8 bits do not hold a 16-bit value";
 }
 
 // The gradient texels' w is the volume's own value (float32, or float16 of an 8-bit volume):
 // a shaded sample reads value and gradient with one fetch. w holds the voxels exactly
-// (float32) or to 2^-11 (float16: an eighth of an 8-bit step). A float volume gives the same
+// (float32, unorm8 of an 8-bit volume) or to 2^-11 (float16: an eighth of an 8-bit step). A float volume gives the same
 // image either way; an 8-bit one differs by llvmpipe's interpolation of R8 texels, coarser
 // than that of float texels (measured RMSE 0.0024 on this scene).
 TEST(ShadingTest, GradientTexelsCarryTheValueForOneFetchPerSample) {
@@ -184,7 +221,7 @@ TEST(ShadingTest, GradientTexelsCarryTheValueForOneFetchPerSample) {
         double valueBound;  // w against the voxel's texture value
     };
     for (const Case& c : {Case{"float32", "float32", 1e-5, 1e-7}, Case{"uint8", "float32", 4e-3, 1e-7},
-                          Case{"uint8", "float16", 4e-3, 5e-4}}) {
+                          Case{"uint8", "float16", 4e-3, 5e-4}, Case{"uint8", "unorm8", 1e-6, 1e-7}}) {
         src.voxelType.set(c.voxelType);
         pre.format.set(c.format);
         pre.carryValue.set(false);
@@ -291,4 +328,51 @@ TEST(ShadingTest, GradientAngularErrorOnMarschnerLobb) {
     EXPECT_LT(err["central"], err["backward"]);
     EXPECT_LT(err["sobel"], err["forward"]);
     EXPECT_LT(err["filteredSobel"], err["forward"]);
+}
+
+// lighting = distant: the light and the viewer at infinity, seen from the volume's centre.
+// With a directional light and an orthographic camera that is no approximation: the image is
+// the exact one. With a point light beside the volume and a perspective camera it is one:
+// measured against the converged CPU reference (which lights every sample exactly) its error
+// exceeds the exact shader's, within a stated bound (measured on a sphere: RMSE 0.018 against
+// 0.00056; bound 0.03).
+TEST(ShadingTest, DistantLightingIsExactForDistantLightAndViewerAndBoundedOtherwise) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set("sphere");
+    src->size.set(32);
+    SideBySide s(std::move(src));
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
+    s.rc->shading.set("phong");
+    EXPECT_EQ(s.rc->shaderDefines().count("SHADE_DISTANT"), 0u);
+    s.eep->camera.fromString("eye=1 2 4;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2.5");
+    s.rc->light.fromString("type=directional;position=1 2 3;ambient=0.2 0.2 0.2;"
+                           "diffuse=0.7 0.7 0.7;specular=0.5 0.5 0.5");
+    s.configureGpu();
+    s.run();
+    const Image exactFar = s.gpu->image;
+    s.rc->lighting.set("distant");
+    EXPECT_EQ(s.rc->shaderDefines().at("SHADE_DISTANT"), "1");
+    s.run();
+    ImageMetrics same = compareImages(s.gpu->image, exactFar);
+    std::printf("  directional light, orthographic: distant against exact max %.3g\n", same.maxAbs);
+    EXPECT_LT(same.maxAbs, 1e-5);
+
+    s.eep->camera.fromString("eye=1.2 1.6 2.4;center=0 0 0;up=0 1 0;fovy=40");
+    s.rc->light.fromString("type=point;position=1.6 0.4 1.4;ambient=0.2 0.2 0.2;"
+                           "diffuse=0.7 0.7 0.7;specular=0.5 0.5 0.5;attenuation=0.5 0.3 0.1");
+    s.rc->lighting.set("exact");
+    s.configureGpu();
+    s.run();
+    const Image exactNear = s.gpu->image;
+    const double exactError = compareImages(exactNear, s.cpu->image).rmse;
+    s.rc->lighting.set("distant");
+    s.run();
+    const ImageMetrics distant = compareImages(s.gpu->image, s.cpu->image);
+    std::printf("  point light, perspective: rmse against the reference exact %.3g, distant %.3g\n",
+                exactError, distant.rmse);
+    EXPECT_EQ(distant.nanPixels, 0u);
+    EXPECT_GT(compareImages(s.gpu->image, exactNear).rmse, 1e-3) << "the approximation is in use";
+    EXPECT_GT(distant.rmse, exactError);
+    EXPECT_LT(distant.rmse, 0.03);
 }
