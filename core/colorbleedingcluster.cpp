@@ -295,10 +295,6 @@ namespace {
 constexpr char kMagic[8] = {'L', 'U', 'C', 'L', 'H', 'C', '\0', '\0'};
 constexpr std::uint32_t kFormatVersion = 1;
 
-std::string envValue(const char* name) {
-    const char* v = std::getenv(name);
-    return v ? std::string(v) : std::string();
-}
 
 template <class T> void append(std::string& out, const T& v) {
     out.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -313,14 +309,7 @@ template <class T> bool take(const std::string& in, std::size_t& offset, T& v) {
 
 }  // namespace
 
-std::filesystem::path localHistogramCacheDirectory() {
-    if (auto d = envValue("LUCENT_CACHE_DIR"); !d.empty()) return std::filesystem::path(d) / "colorbleeding";
-    if (auto d = envValue("XDG_CACHE_HOME"); !d.empty())
-        return std::filesystem::path(d) / "lucent" / "colorbleeding";
-    if (auto d = envValue("HOME"); !d.empty())
-        return std::filesystem::path(d) / ".cache" / "lucent" / "colorbleeding";
-    return {};
-}
+std::filesystem::path localHistogramCacheDirectory() { return cacheDirectory("colorbleeding"); }
 
 std::string localHistogramCacheKey(const Volume& v, const LocalHistogramParams& p) {
     std::string k;

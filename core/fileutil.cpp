@@ -1,5 +1,7 @@
 #include "core/fileutil.h"
 
+#include <cstdlib>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -105,6 +107,17 @@ std::string readFile(const std::filesystem::path& path) {
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+std::filesystem::path cacheDirectory(const std::string& kind) {
+    auto env = [](const char* name) {
+        const char* v = std::getenv(name);
+        return v ? std::string(v) : std::string();
+    };
+    if (auto d = env("LUCENT_CACHE_DIR"); !d.empty()) return std::filesystem::path(d) / kind;
+    if (auto d = env("XDG_CACHE_HOME"); !d.empty()) return std::filesystem::path(d) / "lucent" / kind;
+    if (auto d = env("HOME"); !d.empty()) return std::filesystem::path(d) / ".cache" / "lucent" / kind;
+    return {};
 }
 
 }  // namespace lucent

@@ -20,5 +20,9 @@ void discardTemporary(const std::filesystem::path& tmp);
 /// Never blocks for long: gives up after about 100 ms if another thread holds the list.
 void removePendingTemporaries();
 std::string readFile(const std::filesystem::path& path);
+/// The folder of one of Lucent's on-disk caches, `kind` ("reference", "colorbleeding"):
+/// $LUCENT_CACHE_DIR/kind, else $XDG_CACHE_HOME/lucent/kind, else $HOME/.cache/lucent/kind;
+/// empty when none of them is set. Every cache lives under the one root.
+std::filesystem::path cacheDirectory(const std::string& kind);
 
 }  // namespace lucent

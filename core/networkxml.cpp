@@ -1,5 +1,7 @@
 #include "core/networkxml.h"
 
+#include <algorithm>
+
 #include <tinyxml2.h>
 
 #include <sstream>
@@ -136,8 +138,15 @@ private:
                     issue(c->GetLineNum(), err.what());
                 }
             } else if (cn == "MetaData") {
-                for (auto* a = c->FirstAttribute(); a; a = a->Next())
-                    p->metaData().emplace_back(a->Name(), a->Value());
+                // Several <MetaData> merge into one, as they are saved: a key given twice keeps
+                // its first place and its last value (what saving would write).
+                auto& meta = p->metaData();
+                for (auto* a = c->FirstAttribute(); a; a = a->Next()) {
+                    auto it = std::find_if(meta.begin(), meta.end(),
+                                           [&](const auto& kv) { return kv.first == a->Name(); });
+                    if (it != meta.end()) it->second = a->Value();
+                    else meta.emplace_back(a->Name(), a->Value());
+                }
             } else {
                 issue(c->GetLineNum(), "unknown element <" + cn + "> in <Processor> (allowed: "
                                        "Property, MetaData)");

@@ -36,6 +36,11 @@ std::vector<OptionProperty::Option> shadowOptions() {
             {"shadowVolume", "Shadow volume (shadowVolume inport)"}};
 }
 
+std::vector<OptionProperty::Option> lightingOptions() {
+    return {{"exact", "Per sample: the light and the viewer where they are"},
+            {"distant", "Distant: light and viewer at infinity, seen from the volume's centre"}};
+}
+
 namespace {
 std::string shadowModeDefine(const std::string& key) {
     if (key == "opaqueRays") return "SHADOW_OPAQUE_RAYS";
@@ -73,9 +78,7 @@ Raycaster::Raycaster()
       specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidProgram),
       lighting("lighting", "Lighting",
                "Light and view vectors per sample, or once for the volume's centre",
-               {{"exact", "Per sample: the light and the viewer where they are"},
-                {"distant", "Distant: light and viewer at infinity, seen from the volume's centre"}},
-               "exact", InvalidationLevel::InvalidProgram),
+               lightingOptions(), "exact", InvalidationLevel::InvalidProgram),
       ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
       kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
       ks("ks", "Specular reflectance", "ks (0 compiles the specular term out)", 1.0f, 0.0f, 1.0f,

@@ -38,6 +38,9 @@ namespace lucent {
 ///                 is the ambient and diffuse material color, specular is white. ks = 0
 ///                 compiles the specular term out too.
 ///   shininess     Blinn-Phong exponent (0..1000, default 20); 0 makes specular constant.
+///   lighting      exact (default): light and view vectors per sample; distant: the light and
+///                 the viewer at infinity, seen from the volume's centre (an approximation,
+///                 a quality knob; exact for a directional light and an orthographic camera).
 ///   light         point or directional light with colors and attenuation (link it with
 ///                 every lighting processor).
 ///   gradient      forward | backward | central | sobel | filteredSobel: estimated per sample
@@ -160,5 +163,7 @@ std::vector<OptionProperty::Option> gradientFilterOptions();
 std::string gradientMethodDefine(const std::string& key);
 /// The Raycaster's shadow techniques (the `shadows` property), shared with the reference.
 std::vector<OptionProperty::Option> shadowOptions();
+/// The Raycaster's `lighting` values (exact, distant), shared with the reference.
+std::vector<OptionProperty::Option> lightingOptions();
 
 }  // namespace lucent

@@ -41,6 +41,8 @@ ReferenceRaycaster::ReferenceRaycaster()
       ambient("ambient", "Ambient", "Ambient term", true, InvalidationLevel::InvalidParameters),
       diffuse("diffuse", "Diffuse", "Diffuse term", true, InvalidationLevel::InvalidParameters),
       specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidParameters),
+      lighting("lighting", "Lighting", "Ignored (the reference lights every sample exactly)",
+               lightingOptions(), "exact"),
       ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
       kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
       ks("ks", "Specular reflectance", "ks", 1.0f, 0.0f, 1.0f,
@@ -87,7 +89,7 @@ ReferenceRaycaster::ReferenceRaycaster()
     addPort(image);
     for (Property* p : std::initializer_list<Property*>{
              &samplingRate, &referenceRate, &referenceGradient, &ertThreshold, &background, &camera, &shading,
-             &ambient, &diffuse, &specular, &ka, &kd, &ks, &shininess, &light, &gradient,
+             &ambient, &diffuse, &specular, &lighting, &ka, &kd, &ks, &shininess, &light, &gradient,
              &gradientSource, &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias,
              &referenceShadowRate, &emptySpaceSkipping, &countSamples, &threads, &cache})
         addProperty(*p);
@@ -95,6 +97,7 @@ ReferenceRaycaster::ReferenceRaycaster()
     samplingRate.setQualityKnob();
     ertThreshold.setQualityKnob();
     gradient.setQualityKnob();
+    lighting.setQualityKnob();
     referenceRate.setQualityKnob();
     shadowSamplingRate.setQualityKnob();
     referenceShadowRate.setQualityKnob();

@@ -21,9 +21,10 @@ namespace lucent {
 /// Outport  image: RGBA32F of ProcessContext::imageSize, color premultiplied by alpha;
 ///          depth is cleared to 1.
 /// Properties:
-///   samplingRate, ertThreshold, gradient, countSamples, emptySpaceSkipping  accepted for
-///                 compatibility and ignored: the reference samples at referenceRate
-///                 everywhere, never stops early, uses
+///   samplingRate, ertThreshold, gradient, lighting, countSamples, emptySpaceSkipping
+///                 accepted for compatibility and ignored: the reference samples at
+///                 referenceRate everywhere, never stops early, lights every sample exactly,
+///                 uses
 ///                 analytic gradients for smooth procedural volumes (central differences of
 ///                 the double trilinear field otherwise) and reports no sample statistic.
 ///   referenceRate samples per voxel length of the reference (1..1024, default 32).
@@ -74,6 +75,7 @@ public:
     BoolProperty ambient;
     BoolProperty diffuse;
     BoolProperty specular;
+    OptionProperty lighting;
     FloatProperty ka;
     FloatProperty kd;
     FloatProperty ks;

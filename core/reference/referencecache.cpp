@@ -46,14 +46,7 @@ std::string formatDVec(const glm::dvec4& v) {
 
 }  // namespace
 
-std::filesystem::path referenceCacheDirectory() {
-    if (auto d = envValue("LUCENT_CACHE_DIR"); !d.empty()) return d;
-    if (auto d = envValue("XDG_CACHE_HOME"); !d.empty())
-        return std::filesystem::path(d) / "lucent" / "reference";
-    if (auto d = envValue("HOME"); !d.empty())
-        return std::filesystem::path(d) / ".cache" / "lucent" / "reference";
-    return {};
-}
+std::filesystem::path referenceCacheDirectory() { return cacheDirectory("reference"); }
 
 bool referenceCacheEnabled() {
     std::string v = envValue("LUCENT_NO_REFERENCE_CACHE");

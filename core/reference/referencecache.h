@@ -16,8 +16,9 @@ class Volume;
 /// same inputs (the model, a fallback, the default of a field), which orphans old entries.
 inline constexpr std::uint32_t kReferenceModelVersion = 1;
 
-/// $LUCENT_CACHE_DIR, else $XDG_CACHE_HOME/lucent/reference, else
-/// $HOME/.cache/lucent/reference; empty when none of them is set.
+/// cacheDirectory("reference"): $LUCENT_CACHE_DIR/reference, else
+/// $XDG_CACHE_HOME/lucent/reference, else $HOME/.cache/lucent/reference; empty when none of
+/// them is set.
 std::filesystem::path referenceCacheDirectory();
 
 /// The lines of a cache key that name a volume: dims, type, spacing, world transform, data

@@ -74,6 +74,26 @@ TEST(NetworkXmlTest, SaveLoadSaveIsByteIdentical) {
     EXPECT_NE(first.find("value=\"0.3333333\""), std::string::npos);
 }
 
+// Two <MetaData> elements (hand-edited files) merge into the one element saving writes: a key
+// given twice keeps its last value, so the editor shows what a save would keep.
+TEST(NetworkXmlTest, SeveralMetaDataElementsMergeAsTheyAreSaved) {
+    auto net = parseNetwork(wrap(R"(<Processor type="NumberSource" name="src">
+        <MetaData position="1 2" note="first"/>
+        <MetaData position="3 4" colour="red"/>
+    </Processor>
+)"),
+                            "test.xml", registry());
+    auto& meta = net->processor("src")->metaData();
+    ASSERT_EQ(meta.size(), 3u);
+    EXPECT_EQ(meta[0], (std::pair<std::string, std::string>{"position", "3 4"}));
+    EXPECT_EQ(meta[1], (std::pair<std::string, std::string>{"note", "first"}));
+    EXPECT_EQ(meta[2], (std::pair<std::string, std::string>{"colour", "red"}));
+    std::string saved = serializeNetwork(*net);
+    EXPECT_NE(saved.find(R"(<MetaData position="3 4" note="first" colour="red"/>)"), std::string::npos)
+        << saved;
+    EXPECT_EQ(serializeNetwork(*parseNetwork(saved, "saved.xml", registry())), saved);
+}
+
 TEST(NetworkXmlTest, SavingIsAtomicAndLeavesNoTemporaries) {
     auto dir = std::filesystem::temp_directory_path() / ("lucent-xml-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);

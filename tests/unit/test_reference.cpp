@@ -16,6 +16,7 @@
 #include <iterator>
 #include <limits>
 
+#include "core/colorbleedingcluster.h"
 #include "core/error.h"
 #include "core/io/volumeio.h"
 #include "core/reference/referencecache.h"
@@ -384,7 +385,7 @@ TEST(ReferenceCache, HitReturnsIdenticalPixelsAndCorruptFilesAreIgnored) {
     EXPECT_FALSE(first.cacheHit);
     EXPECT_TRUE(first.cacheWarning.empty()) << first.cacheWarning;
     ASSERT_TRUE(fs::exists(first.cacheFile));
-    EXPECT_EQ(first.cacheFile.parent_path(), fs::path(std::getenv("LUCENT_CACHE_DIR")));
+    EXPECT_EQ(first.cacheFile.parent_path(), fs::path(std::getenv("LUCENT_CACHE_DIR")) / "reference");
     ReferenceResult second = renderReferenceCached(s);
     EXPECT_TRUE(second.cacheHit);
     EXPECT_EQ(second.image.pixels, first.image.pixels);
@@ -443,10 +444,13 @@ TEST(ReferenceCache, FolderFromTheEnvironment) {
     std::string saved = std::getenv("LUCENT_CACHE_DIR");
     const char* xdg = std::getenv("XDG_CACHE_HOME");
     std::string savedXdg = xdg ? xdg : "";
-    EXPECT_EQ(referenceCacheDirectory(), fs::path(saved));
+    // Every cache has its folder under the one root: LUCENT_CACHE_DIR is the root.
+    EXPECT_EQ(referenceCacheDirectory(), fs::path(saved) / "reference");
+    EXPECT_EQ(localHistogramCacheDirectory(), fs::path(saved) / "colorbleeding");
     ::unsetenv("LUCENT_CACHE_DIR");
     ::setenv("XDG_CACHE_HOME", "/tmp/xdg", 1);
     EXPECT_EQ(referenceCacheDirectory(), fs::path("/tmp/xdg/lucent/reference"));
+    EXPECT_EQ(localHistogramCacheDirectory(), fs::path("/tmp/xdg/lucent/colorbleeding"));
     ::unsetenv("XDG_CACHE_HOME");
     if (const char* home = std::getenv("HOME")) {
         EXPECT_EQ(referenceCacheDirectory(), fs::path(home) / ".cache/lucent/reference");
