@@ -10,6 +10,22 @@
 
 namespace lucent {
 
+std::vector<OptionProperty::Option> gradientFilterOptions() {
+    return {{"forward", "Forward differences"},
+            {"backward", "Backward differences"},
+            {"central", "Central differences"},
+            {"sobel", "Sobel 3x3x3"},
+            {"filteredSobel", "Filtered Sobel"}};
+}
+
+std::string gradientMethodDefine(const std::string& key) {
+    if (key == "forward") return "GRADIENT_FORWARD";
+    if (key == "backward") return "GRADIENT_BACKWARD";
+    if (key == "sobel") return "GRADIENT_SOBEL";
+    if (key == "filteredSobel") return "GRADIENT_FILTERED_SOBEL";
+    return "GRADIENT_CENTRAL";
+}
+
 void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 dims) {
     glm::vec3 d(dims);
     program.setUniform("voxelStep", 1.0f / d);

@@ -4,8 +4,11 @@
 // every shadow processor sets their uniforms through these.
 #include <map>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
+
+#include "core/properties.h"
 
 namespace lucent {
 
@@ -21,6 +24,12 @@ struct ShadingMaterial {
     float ks = 1.0f;
     float shininess = 20.0f;
 };
+
+/// The gradient filters of lib/gradients.glsl in the order of its GRADIENT_METHOD values, for
+/// every property that picks one (the Raycaster, GradientPrecompute, plugins' raycasters).
+std::vector<OptionProperty::Option> gradientFilterOptions();
+/// GRADIENT_FORWARD .. GRADIENT_FILTERED_SOBEL for a filter key (central for any other).
+std::string gradientMethodDefine(const std::string& key);
 
 /// voxelStep, textureToWorld and gradientToWorld = M^-T diag(dims), which takes a voxel-unit
 /// gradient to world space (docs/shading-model.md).

@@ -11,22 +11,6 @@
 
 namespace lucent {
 
-std::vector<OptionProperty::Option> gradientFilterOptions() {
-    return {{"forward", "Forward differences"},
-            {"backward", "Backward differences"},
-            {"central", "Central differences"},
-            {"sobel", "Sobel 3x3x3"},
-            {"filteredSobel", "Filtered Sobel"}};
-}
-
-std::string gradientMethodDefine(const std::string& key) {
-    if (key == "forward") return "GRADIENT_FORWARD";
-    if (key == "backward") return "GRADIENT_BACKWARD";
-    if (key == "sobel") return "GRADIENT_SOBEL";
-    if (key == "filteredSobel") return "GRADIENT_FILTERED_SOBEL";
-    return "GRADIENT_CENTRAL";
-}
-
 std::vector<OptionProperty::Option> shadowOptions() {
     return {{"none", "None"},
             {"opaqueRays", "Shadow rays, opaque"},

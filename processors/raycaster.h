@@ -10,6 +10,7 @@
 #include "core/gradientvolume.h"
 #include "core/processor.h"
 #include "core/properties.h"
+#include "core/shadinguniforms.h"  // gradientFilterOptions, gradientMethodDefine
 #include "core/shadowdata.h"
 
 namespace lucent {
@@ -156,11 +157,6 @@ protected:
     std::shared_ptr<RenderTarget> target_;
 };
 
-/// The gradient filters shared by the Raycaster and GradientPrecompute, in the order of
-/// lib/gradients.glsl's GRADIENT_METHOD values.
-std::vector<OptionProperty::Option> gradientFilterOptions();
-/// GRADIENT_FORWARD .. GRADIENT_FILTERED_SOBEL for a filter key.
-std::string gradientMethodDefine(const std::string& key);
 /// The Raycaster's shadow techniques (the `shadows` property), shared with the reference.
 std::vector<OptionProperty::Option> shadowOptions();
 /// The Raycaster's `lighting` values (exact, distant), shared with the reference.

@@ -7,26 +7,6 @@
 
 namespace lucent {
 
-namespace {
-
-/// The Raycaster's on-the-fly gradient filters (processors/raycaster.cpp), which a plugin
-/// cannot link: same keys, same lib/gradients.glsl GRADIENT_METHOD values.
-std::vector<OptionProperty::Option> gradientOptions() {
-    return {{"forward", "Forward differences"},
-            {"backward", "Backward differences"},
-            {"central", "Central differences"},
-            {"sobel", "Sobel 3x3x3"},
-            {"filteredSobel", "Filtered Sobel"}};
-}
-std::string gradientDefine(const std::string& key) {
-    if (key == "forward") return "GRADIENT_FORWARD";
-    if (key == "backward") return "GRADIENT_BACKWARD";
-    if (key == "sobel") return "GRADIENT_SOBEL";
-    if (key == "filteredSobel") return "GRADIENT_FILTERED_SOBEL";
-    return "GRADIENT_CENTRAL";
-}
-}  // namespace
-
 AnisotropicRaycaster::AnisotropicRaycaster()
     : samplingRate("samplingRate", "Sampling rate", "Samples per voxel length", 2.0f, 0.01f,
                    64.0f, InvalidationLevel::InvalidParameters),
@@ -44,7 +24,7 @@ AnisotropicRaycaster::AnisotropicRaycaster()
       shininess("shininess", "Shininess",
                 "Exponent of the Blinn-Phong and the Kajiya-Kay highlight (0: constant)", 20.0f,
                 0.0f, 1000.0f, InvalidationLevel::InvalidParameters),
-      gradient("gradient", "Gradient", "Gradient estimator", gradientOptions(), "central",
+      gradient("gradient", "Gradient", "Gradient estimator", gradientFilterOptions(), "central",
                InvalidationLevel::InvalidProgram),
       gradientSource("gradientSource", "Gradient of", "data or classified opacity",
                      {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
@@ -74,7 +54,7 @@ void AnisotropicRaycaster::initialize(ProcessContext&) { empty_ = std::make_uniq
 std::map<std::string, std::string> AnisotropicRaycaster::shaderDefines() const {
     std::map<std::string, std::string> d;
     d["SHADING"] = "1";
-    d["GRADIENT_METHOD"] = gradientDefine(gradient.get());
+    d["GRADIENT_METHOD"] = gradientMethodDefine(gradient.get());
     if (gradientSource.get() == "alpha") d["GRADIENT_FROM_ALPHA"] = "1";
     d["FIBER_SOURCE"] =
         fiberSource.get() == "gradientTangent" ? "FIBER_GRADIENT_TANGENT" : "FIBER_AXIS";
