@@ -19,7 +19,7 @@ struct GradientVolume {
     /// kPackedScale, 1)), w = |v|; a shader decodes g = v |v| kPackedScale. RGBA8
     /// (`packed` and `offsetBinary`): xyz = (128 + 127 v) / 255, so that 128 is exactly 0
     /// (a zero gradient stays zero through interpolation), w = the volume's value (exact for
-    /// an 8-bit volume, where `carriesValue`): one fetch on llvmpipe's fast 8-bit path.
+    /// an 8-bit volume, where `carriesValue`): value and gradient in one 4-byte fetch.
     std::shared_ptr<Texture3D> texture;
     bool packed = false;
     bool offsetBinary = false;
@@ -27,8 +27,8 @@ struct GradientVolume {
     /// float16 texels of an 8-bit volume (within 2^-11, an eighth of an 8-bit step), or
     /// offset-binary 8-bit texels of an 8-bit volume (exactly).
     bool carriesValue = false;
-    /// The most w differs from the volume texture's value where carriesValue: 0 for float32,
-    /// 2^-11 for float16, 0 for unorm8 (one unit in the last place of [0.5, 1)). Empty-space skipping
+    /// The most w differs from the volume texture's value where carriesValue: 0 for float32
+    /// and unorm8, 2^-11 for float16 (one unit in the last place of [0.5, 1)). Empty-space skipping
     /// widens its margin by it, so a brick's range holds every value a sample reads.
     float valueError = 0.0f;
     static constexpr float kPackedScale = 2.0f;

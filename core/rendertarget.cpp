@@ -9,24 +9,28 @@ RenderTarget::RenderTarget(glm::ivec2 size, GLenum colorFormat, int colorCount)
     : RenderTarget(size, colorFormat, colorCount, Depth::Texture) {}
 
 RenderTarget::RenderTarget(glm::ivec2 size, GLenum colorFormat, int colorCount, Depth depth)
-    : size_(size), colorFormat_(colorFormat), colors_(static_cast<std::size_t>(colorCount)) {
+    : size_(size),
+      colorFormat_(colorFormat),
+      withDepth_(depth == Depth::Texture),
+      colors_(static_cast<std::size_t>(colorCount)) {
     if (colorCount < 1 || colorCount > 8) throw Error("a render target has 1 to 8 color attachments");
-    allocate(depth == Depth::Texture);
+    allocate();
 }
 
 const Texture2D& RenderTarget::depth() const {
-    if (!depth_) throw Error("this render target has no depth texture");
+    if (!depth_) throw Error(withDepth_ ? "this render target's depth texture could not be allocated"
+                                        : "this render target has no depth texture");
     return *depth_;
 }
 
-void RenderTarget::allocate(bool withDepth) {
+void RenderTarget::allocate() {
     if (size_.x < 1 || size_.y < 1) throw Error("render target size must be positive");
     for (std::size_t i = 0; i < colors_.size(); ++i) {
         colors_[i] = std::make_unique<Texture2D>(size_, colorFormat_);
         fbo_.attachColor(static_cast<int>(i), *colors_[i]);
     }
     depth_.reset();
-    if (withDepth) {
+    if (withDepth_) {
         depth_ = std::make_unique<Texture2D>(size_, GL_DEPTH_COMPONENT32F);
         fbo_.attachDepth(*depth_);
     }
@@ -37,7 +41,7 @@ void RenderTarget::allocate(bool withDepth) {
 bool RenderTarget::resize(glm::ivec2 size) {
     if (size == size_) return false;
     size_ = size;
-    allocate(depth_ != nullptr);
+    allocate();
     return true;
 }
 

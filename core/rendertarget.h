@@ -25,7 +25,7 @@ public:
     int colorCount() const { return static_cast<int>(colors_.size()); }
     GLenum colorFormat() const { return colorFormat_; }
     const Texture2D& color(int i = 0) const { return *colors_.at(i); }
-    bool hasDepth() const { return depth_ != nullptr; }
+    bool hasDepth() const { return withDepth_; }
     const Texture2D& depth() const;
     const Framebuffer& framebuffer() const { return fbo_; }
 
@@ -41,9 +41,10 @@ public:
     Image readImage(int i = 0) const;
 
 private:
-    void allocate(bool withDepth);
+    void allocate();
     glm::ivec2 size_;
     GLenum colorFormat_;
+    bool withDepth_ = true;
     std::vector<std::unique_ptr<Texture2D>> colors_;
     std::unique_ptr<Texture2D> depth_;
     Framebuffer fbo_;

@@ -80,7 +80,8 @@ void setDistantShadingUniforms(Program& program, const Light& l, const Camera& c
         att = 1.0 / std::max(k.x + k.y * d + k.z * d * d, 1e-12);
     }
     glm::dvec3 h = V + L;
-    glm::dvec3 H = glm::length(h) > 1e-6 ? glm::normalize(h) : V;
+    // The light opposite the viewer: no half vector; the shader then uses N, as per sample.
+    glm::dvec3 H = glm::length(h) >= 1e-6 ? glm::normalize(h) : glm::dvec3(0.0);
     program.setUniform("distantView", glm::vec3(V));
     program.setUniform("distantLight", glm::vec3(L));
     program.setUniform("distantHalf", glm::vec3(H));

@@ -44,7 +44,8 @@ void setShadingUniforms(Program& program, const Light& light, const ShadingMater
                         const Camera& camera);
 /// SHADE_DISTANT's uniforms (lib/shading.glsl): the light and the viewer at infinity, seen
 /// from `centre` (world space; the volume's centre): the unit vectors toward the viewer and
-/// the light, their half vector and the light's attenuation at the centre's distance.
+/// the light, their half vector (0 where the light is opposite the viewer) and the light's
+/// attenuation at the centre's distance.
 /// Every sample is then lit alike but for its normal, as VTK's fixed-point mapper shades.
 void setDistantShadingUniforms(Program& program, const Light& light, const Camera& camera,
                                const glm::vec3& centre);

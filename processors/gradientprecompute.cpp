@@ -17,7 +17,7 @@ GradientPrecompute::GradientPrecompute()
               {"float32", "32-bit float (16 bytes per voxel)"},
               {"snorm8", "8-bit direction and square-root length (4 bytes per voxel)"},
               {"unorm8", "snorm8's direction in offset binary, with the 8-bit value (4 bytes "
-                         "per voxel, llvmpipe's fast 8-bit fetch)"}},
+                         "per voxel, one fetch)"}},
              "float16",
              InvalidationLevel::InvalidResult),
       carryValue("carryValue", "Carry value",

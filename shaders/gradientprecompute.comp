@@ -25,7 +25,10 @@ void main() {
     vec3 dir = len > 0.0 ? g / len * w : vec3(0.0);
 #ifdef GRADIENT_OFFSET_BINARY
     // rgba8: 128 + 127 v in [1, 255], 128 exactly for a zero gradient; w the voxel's value.
-    imageStore(gradientImage, v, vec4((128.0 + 127.0 * dir) / 255.0, texelFetch(volume, v, 0).r));
+    // Codes rounded here and stored a quarter above: the same code whether the conversion
+    // to unorm rounds to nearest or truncates (GL allows either).
+    vec4 code = vec4(round(128.0 + 127.0 * dir), round(texelFetch(volume, v, 0).r * 255.0));
+    imageStore(gradientImage, v, (code + 0.25) / 255.0);
 #else
     imageStore(gradientImage, v, vec4(dir, w));
 #endif

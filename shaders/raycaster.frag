@@ -359,8 +359,16 @@ void main() {
     vec3 start = entry.xyz;
     vec3 dir = exit.xyz - entry.xyz;
     float lengthVoxels = length(dir * volumeDims);
+    if (!(lengthVoxels > 1e-6)) {  // the ray grazes the box: nothing to composite, no NaN view
+        fragColor = overBackground(vec4(0.0), env);
+        return;
+    }
 #if RAY_TRACING
+#if SHADING && SHADE_DISTANT
+    rayViewVector = distantView;  // primary rays see the distant viewer, as the Raycaster does
+#else
     rayViewVector = -normalize(directionToWorld * dir);
+#endif
 #endif
 #endif
 #if RAY_INPUT

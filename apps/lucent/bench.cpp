@@ -34,7 +34,7 @@ const char* kBenchHelp =
     "and --light-orbit change) up to the sinks' inputs, so files are not written. Warm-up\n"
     "frames are left out; medians and the 10%-90% spread are reported per configuration and\n"
     "per processor, with the GPU memory the processors hold and its ratio to the bytes of\n"
-    "the volumes the network loads. The --vary configurations are all set up first and\n"
+    "the volumes on the network's ports. The --vary configurations are all set up first and\n"
     "their timed frames interleaved, so their ratios hold on a busy machine.\n"
     "\n"
     "options:\n"
@@ -81,8 +81,8 @@ struct ConfigResult {
     std::string error;
 };
 
-/// Bytes of the distinct volumes the network's processors put out (host copies; the GPU
-/// holds the same bytes per volume texture).
+/// Bytes of the distinct volumes on the network's outports (host copies; the GPU holds the
+/// same bytes per volume texture): the loaded ones, and any a processor derives.
 std::int64_t volumeBytesOf(const Network& net) {
     std::set<const Volume*> seen;
     std::int64_t bytes = 0;
@@ -333,17 +333,17 @@ int benchCommand(Args& args) {
                 std::printf("  error: %s\n", r.error.c_str());
                 continue;
             }
-            std::printf("  frame %s ms median (p10 %s, p90 %s), GPU %s ms, GPU memory %.1f MB",
+            std::printf("  frame %s ms median (p10 %s, p90 %s), GPU %s ms, GPU memory %.1f MiB",
                         ms(median(r.frameMs)).c_str(), ms(quantile(r.frameMs, 0.1)).c_str(),
                         ms(quantile(r.frameMs, 0.9)).c_str(), ms(median(r.gpuMs)).c_str(),
                         double(r.gpuBytes) / 1048576.0);
             if (r.volumeBytes > 0)
-                std::printf(" (%.2fx the volumes' %.1f MB)", double(r.gpuBytes) / double(r.volumeBytes),
+                std::printf(" (%.2fx the volumes' %.1f MiB)", double(r.gpuBytes) / double(r.volumeBytes),
                             double(r.volumeBytes) / 1048576.0);
             if (std::isfinite(r.samplesPerSecond))
                 std::printf(", %.1f M samples/s", r.samplesPerSecond / 1e6);
             std::printf("\n  %-18s %-20s %5s %10s %10s %10s\n", "processor", "type", "runs",
-                        "cpu_ms", "gpu_ms", "gpu_MB");
+                        "cpu_ms", "gpu_ms", "gpu_MiB");
             for (std::size_t i = 0; i < r.order.size(); ++i) {
                 ProcessorTimes& t = r.perProcessor[r.order[i]];
                 std::printf("  %-18s %-20s %5d %10s %10s %10.1f\n", r.processors[i].first.c_str(),

@@ -2,7 +2,8 @@
 // in by SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (0 or 1). SHADE_DISTANT 1: the light and
 // the viewer at infinity, seen from the volume's centre (the Raycaster's `lighting =
 // distant`): every sample shares one light vector, view vector, half vector and attenuation
-// (core/shadinguniforms.h setDistantShadingUniforms), and only its normal differs.
+// (core/shadinguniforms.h setDistantShadingUniforms), and only its normal differs. The ray
+// tracer's reflected and refracted rays keep their own view vector (SHADE_VIEW_VECTOR).
 #pragma once
 
 #ifndef SHADE_AMBIENT
@@ -35,7 +36,7 @@ uniform vec3 viewDirection;     // orthographic cameras: the direction rays trav
 #if SHADE_DISTANT
 uniform vec3 distantView;         // unit vector from the volume's centre toward the viewer
 uniform vec3 distantLight;        // and toward the light
-uniform vec3 distantHalf;         // normalize(distantView + distantLight)
+uniform vec3 distantHalf;         // normalize(distantView + distantLight), 0 where that is 0
 uniform float distantAttenuation; // the light's attenuation at the centre
 #endif
 
@@ -115,7 +116,8 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
 #endif
 #if SHADE_SPECULAR
 #if SHADE_DISTANT && !defined(SHADE_VIEW_VECTOR)
-    vec3 H = distantHalf;
+    // distantHalf is 0 where the light is opposite the viewer: N then, as per sample.
+    vec3 H = dot(distantHalf, distantHalf) > 0.0 ? distantHalf : N;
 #else
     vec3 h = V + L;
     vec3 H = length(h) < 1e-6 ? N : normalize(h);

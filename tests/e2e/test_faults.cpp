@@ -204,7 +204,7 @@ TEST(FaultTest, MemoryBudgetsRefuseWhatDoesNotFitNamingTheProcessor) {
         << r.out;
 
     r = runLucent("run " + network("procedural-cube.xml") + " --output " + quoted(dir) +
-                  " --size 1024x1024 --gpu-memory-budget 8M");
+                  " --size 1024x1024 --gpu-memory-budget 4M");
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.out, "'eep' (EntryExitPoints) failed in process: a 2D 1024x1024 GL_RGBA16 texture "
                                 "needs 8388608 bytes (8.00 MiB) of GPU memory"))
@@ -246,7 +246,7 @@ TEST(FaultTest, JsonReportsGpuBytesPerProcessorAndTheBudgets) {
     ASSERT_NE(bytesAt, std::string::npos) << r.out;
     long long bytes = std::stoll(r.out.substr(bytesAt + 12));
     EXPECT_GE(bytes, 64 * 64 * 20);
-    EXPECT_LT(bytes, 64 * 64 * 20 + 65536);
+    EXPECT_LT(bytes, 64 * 64 * 20 + 4096);
     fs::remove_all(dir);
 }
 

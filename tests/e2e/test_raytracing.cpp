@@ -74,6 +74,18 @@ TEST(RayTracer, DepthZeroAndZeroWeightsEqualTheRaycaster) {
     s.traced.run();
     ImageMetrics m = expectClose(s.traced.grab->image, s.plain.grab->image, 1.0 / 255.0, "depth 0");
     EXPECT_LT(m.maxAbs, 1e-4);
+    // lighting = distant: the primary rays see the distant viewer too (not their own direction).
+    const Image exact = s.plain.grab->image;
+    s.plain.rc->lighting.set("distant");
+    s.rt().lighting.set("distant");
+    s.plain.run();
+    s.traced.run();
+    EXPECT_GT(compareImages(s.plain.grab->image, exact).maxAbs, 1e-3) << "the approximation is in use";
+    m = expectClose(s.traced.grab->image, s.plain.grab->image, 1.0 / 255.0, "depth 0, distant");
+    EXPECT_LT(m.maxAbs, 1e-4);
+    s.plain.rc->lighting.set("exact");
+    s.rt().lighting.set("exact");
+    s.plain.run();
     s.rt().rt.depth.set(2);
     s.rt().rt.reflectivity.set(0.0f);
     s.rt().rt.transmissivity.set(0.0f);

@@ -244,6 +244,10 @@ TEST_P(GLContextTest, RenderTargetWithoutDepth) {
         RenderTarget withDepth({8, 4}, GL_RGBA16, 1);
         EXPECT_TRUE(withDepth.hasDepth());
         EXPECT_EQ(gpuBytesAllocated() - before, 8 * 4 * (8 + 4));
+        EXPECT_TRUE(withDepth.resize({16, 2}));
+        EXPECT_TRUE(withDepth.hasDepth());
+        EXPECT_EQ(withDepth.depth().size(), glm::ivec2(16, 2));
+        EXPECT_EQ(gpuBytesAllocated() - before, 16 * 2 * (8 + 4));
     }
     RenderTarget t({8, 4}, GL_RGBA16, 1, RenderTarget::Depth::None);
     EXPECT_FALSE(t.hasDepth());
