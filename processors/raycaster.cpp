@@ -11,20 +11,6 @@
 
 namespace lucent {
 
-std::vector<OptionProperty::Option> shadowOptions() {
-    return {{"none", "None"},
-            {"opaqueRays", "Shadow rays, opaque"},
-            {"alphaRays", "Shadow rays, alpha"},
-            {"shadowMap", "Shadow map (shadowMap inport)"},
-            {"deepShadowMap", "Deep shadow map (deepShadowMap inport)"},
-            {"shadowVolume", "Shadow volume (shadowVolume inport)"}};
-}
-
-std::vector<OptionProperty::Option> lightingOptions() {
-    return {{"exact", "Per sample: the light and the viewer where they are"},
-            {"distant", "Distant: light and viewer at infinity, seen from the volume's centre"}};
-}
-
 namespace {
 std::string shadowModeDefine(const std::string& key) {
     if (key == "opaqueRays") return "SHADOW_OPAQUE_RAYS";
@@ -35,64 +21,9 @@ std::string shadowModeDefine(const std::string& key) {
     return "SHADOW_NONE";
 }
 
-std::vector<OptionProperty::Option> raycasterGradientOptions() {
-    auto opts = gradientFilterOptions();
-    opts.push_back({"precomputed", "Precomputed (gradients inport)"});
-    return opts;
-}
 }  // namespace
 
-Raycaster::Raycaster()
-    : samplingRate("samplingRate", "Sampling rate", "Samples per voxel length", 2.0f, 0.01f,
-                   64.0f, InvalidationLevel::InvalidParameters),
-      ertThreshold("ertThreshold", "Early termination",
-                   "Accumulated opacity at which a ray stops (1: never early)", 0.99f, 0.5f, 1.0f,
-                   InvalidationLevel::InvalidParameters),
-      background("background", "Background", "Color behind the volume", {0.0f, 0.0f, 0.0f, 1.0f},
-                 InvalidationLevel::InvalidParameters),
-      camera("camera", "Camera", "View (link with EntryExitPoints)",
-             Camera{{0.0f, 0.0f, 4.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}),
-      shading("shading", "Shading", "none or Blinn-Phong",
-              {{"none", "None"},
-               {"phong", "Blinn-Phong"},
-               {"colorBleeding", "Color bleeding (colorBleeding inport)"}},
-              "none", InvalidationLevel::InvalidProgram),
-      ambient("ambient", "Ambient", "Ambient term", true, InvalidationLevel::InvalidProgram),
-      diffuse("diffuse", "Diffuse", "Diffuse term", true, InvalidationLevel::InvalidProgram),
-      specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidProgram),
-      lighting("lighting", "Lighting",
-               "Light and view vectors per sample, or once for the volume's centre",
-               lightingOptions(), "exact", InvalidationLevel::InvalidProgram),
-      ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
-      kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
-      ks("ks", "Specular reflectance", "ks (0 compiles the specular term out)", 1.0f, 0.0f, 1.0f,
-         InvalidationLevel::InvalidParameters),
-      shininess("shininess", "Shininess", "Blinn-Phong exponent", 20.0f, 0.0f, 1000.0f,
-                InvalidationLevel::InvalidParameters),
-      light("light", "Light", "Light source", Light{}),
-      gradient("gradient", "Gradient", "Gradient estimator", raycasterGradientOptions(), "central",
-               InvalidationLevel::InvalidProgram),
-      gradientSource("gradientSource", "Gradient of", "data or classified opacity",
-                     {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
-                     InvalidationLevel::InvalidProgram),
-      shadows("shadows", "Shadows", "Shadow technique (needs shading phong)", shadowOptions(),
-              "none", InvalidationLevel::InvalidProgram),
-      shadowSamplingRate("shadowSamplingRate", "Shadow sampling rate",
-                         "Samples per voxel length along shadow rays", 1.0f, 0.01f, 64.0f,
-                         InvalidationLevel::InvalidParameters),
-      shadowThreshold("shadowThreshold", "Shadow threshold",
-                      "Opaque shadow rays: the opacity that blocks the light", 0.5f, 0.0f, 1.0f,
-                      InvalidationLevel::InvalidParameters),
-      shadowBias("shadowBias", "Shadow bias",
-                 "Voxel lengths toward the light before shadows are looked up", 1.0f, 0.0f, 16.0f,
-                 InvalidationLevel::InvalidParameters),
-      emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
-                         "Jump over bricks where the transfer function is transparent (the "
-                         "image does not change)",
-                         true, InvalidationLevel::InvalidProgram),
-      countSamples("countSamples", "Count samples",
-                   "Report the number of volume samples taken (statistic 'samples')", false,
-                   InvalidationLevel::InvalidProgram) {
+Raycaster::Raycaster() : RaycastingProperties(Role::Gpu) {
     addPort(volume);
     addPort(entry);
     addPort(exit);
@@ -109,11 +40,6 @@ Raycaster::Raycaster()
              &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &emptySpaceSkipping,
              &countSamples})
         addProperty(*p);
-    samplingRate.setQualityKnob();
-    ertThreshold.setQualityKnob();
-    gradient.setQualityKnob();
-    shadowSamplingRate.setQualityKnob();
-    lighting.setQualityKnob();
 }
 
 bool Raycaster::usesInport(const InportBase& in) const {

@@ -12,6 +12,7 @@
 #include "core/properties.h"
 #include "core/shadinguniforms.h"  // gradientFilterOptions, gradientMethodDefine
 #include "core/shadowdata.h"
+#include "processors/raycastingproperties.h"
 
 namespace lucent {
 
@@ -61,7 +62,7 @@ namespace lucent {
 ///   countSamples  count the volume samples taken (one atomic add per ray) and report them
 ///                 as the "samples" statistic, for samples-per-second figures; off by
 ///                 default, and compiled out when off.
-class Raycaster : public Processor {
+class Raycaster : public Processor, public RaycastingProperties {
     LUCENT_PROCESSOR(Raycaster, "Raycaster", "Rendering",
                      "Front-to-back direct volume rendering with opacity correction and shading")
 public:
@@ -88,28 +89,7 @@ public:
         "colorBleeding", "environment color and occlusion (shading = colorBleeding)", true};
     Outport<RenderTarget> image{"image", "rendered image"};
 
-    FloatProperty samplingRate;
-    FloatProperty ertThreshold;
-    ColorProperty background;
-    CameraProperty camera;
-    OptionProperty shading;
-    BoolProperty ambient;
-    BoolProperty diffuse;
-    BoolProperty specular;
-    OptionProperty lighting;
-    FloatProperty ka;
-    FloatProperty kd;
-    FloatProperty ks;
-    FloatProperty shininess;
-    LightProperty light;
-    OptionProperty gradient;
-    OptionProperty gradientSource;
-    OptionProperty shadows;
-    FloatProperty shadowSamplingRate;
-    FloatProperty shadowThreshold;
-    FloatProperty shadowBias;
-    BoolProperty emptySpaceSkipping;
-    BoolProperty countSamples;
+    // The properties (samplingRate .. countSamples) come from RaycastingProperties.
 
 protected:
     /// Whether the shader takes gradients: for shading, and (RayTracer) for hit normals.
@@ -157,9 +137,5 @@ protected:
     std::shared_ptr<RenderTarget> target_;
 };
 
-/// The Raycaster's shadow techniques (the `shadows` property), shared with the reference.
-std::vector<OptionProperty::Option> shadowOptions();
-/// The Raycaster's `lighting` values (exact, distant), shared with the reference.
-std::vector<OptionProperty::Option> lightingOptions();
 
 }  // namespace lucent

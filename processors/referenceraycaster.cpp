@@ -10,71 +10,17 @@
 
 namespace lucent {
 
-namespace {
-std::vector<OptionProperty::Option> gradientOptions() {
-    auto opts = gradientFilterOptions();
-    opts.push_back({"precomputed", "Precomputed (gradients inport)"});
-    return opts;
-}
-}  // namespace
-
 ReferenceRaycaster::ReferenceRaycaster()
-    : samplingRate("samplingRate", "Sampling rate",
-                   "Ignored (the Raycaster's rate; the reference uses referenceRate)", 2.0f, 0.01f,
-                   64.0f, InvalidationLevel::InvalidParameters),
+    : RaycastingProperties(Role::Reference),
       referenceRate("referenceRate", "Reference rate", "Samples per voxel length of the reference",
                     32.0f, 1.0f, 1024.0f, InvalidationLevel::InvalidParameters),
       referenceGradient("referenceGradient", "Reference gradient",
                         "analytic for smooth procedural volumes, or central differences",
                         {{"analytic", "Analytic"}, {"central", "Central differences"}}, "analytic",
                         InvalidationLevel::InvalidParameters),
-      ertThreshold("ertThreshold", "Early termination",
-                   "Ignored (the reference never stops early)", 0.99f, 0.5f, 1.0f,
-                   InvalidationLevel::InvalidParameters),
-      background("background", "Background", "Color behind the volume", {0.0f, 0.0f, 0.0f, 1.0f},
-                 InvalidationLevel::InvalidParameters),
-      camera("camera", "Camera", "View (link with EntryExitPoints)",
-             Camera{{0.0f, 0.0f, 4.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}}),
-      shading("shading", "Shading", "none or Blinn-Phong",
-              {{"none", "None"}, {"phong", "Blinn-Phong"}}, "none",
-              InvalidationLevel::InvalidParameters),
-      ambient("ambient", "Ambient", "Ambient term", true, InvalidationLevel::InvalidParameters),
-      diffuse("diffuse", "Diffuse", "Diffuse term", true, InvalidationLevel::InvalidParameters),
-      specular("specular", "Specular", "Specular term", true, InvalidationLevel::InvalidParameters),
-      lighting("lighting", "Lighting", "Ignored (the reference lights every sample exactly)",
-               lightingOptions(), "exact"),
-      ka("ka", "Ambient reflectance", "ka", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
-      kd("kd", "Diffuse reflectance", "kd", 1.0f, 0.0f, 1.0f, InvalidationLevel::InvalidParameters),
-      ks("ks", "Specular reflectance", "ks", 1.0f, 0.0f, 1.0f,
-         InvalidationLevel::InvalidParameters),
-      shininess("shininess", "Shininess", "Blinn-Phong exponent", 20.0f, 0.0f, 1000.0f,
-                InvalidationLevel::InvalidParameters),
-      light("light", "Light", "Light source", Light{}),
-      gradient("gradient", "Gradient",
-               "Ignored (the reference uses analytic or converged gradients)", gradientOptions(),
-               "central", InvalidationLevel::InvalidParameters),
-      gradientSource("gradientSource", "Gradient of", "data or classified opacity",
-                     {{"data", "Data"}, {"alpha", "Opacity"}}, "data",
-                     InvalidationLevel::InvalidParameters),
-      shadows("shadows", "Shadows", "Exact shadows: opaque or alpha model of the technique",
-              shadowOptions(), "none", InvalidationLevel::InvalidParameters),
-      shadowSamplingRate("shadowSamplingRate", "Shadow sampling rate",
-                         "Ignored (the reference uses referenceShadowRate)", 1.0f, 0.01f, 64.0f,
-                         InvalidationLevel::InvalidParameters),
-      shadowThreshold("shadowThreshold", "Shadow threshold",
-                      "Opaque shadows: the opacity that blocks the light", 0.5f, 0.0f, 1.0f,
-                      InvalidationLevel::InvalidParameters),
-      shadowBias("shadowBias", "Shadow bias",
-                 "Voxel lengths toward the light before shadows are looked up", 1.0f, 0.0f, 16.0f,
-                 InvalidationLevel::InvalidParameters),
       referenceShadowRate("referenceShadowRate", "Reference shadow rate",
                           "Samples per voxel length of the reference's shadow rays", 16.0f, 1.0f,
                           1024.0f, InvalidationLevel::InvalidParameters),
-      emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
-                         "Ignored (the reference samples everywhere; skipping changes no pixel)",
-                         true),
-      countSamples("countSamples", "Count samples", "Ignored (the reference reports no statistic)",
-                   false),
       threads("threads", "Threads", "Worker threads (0: all cores)", 0, 0, 64),
       cache("cache", "Cache", "Read and write the on-disk reference cache", true) {
     addPort(volume);
@@ -94,12 +40,7 @@ ReferenceRaycaster::ReferenceRaycaster()
              &referenceShadowRate, &emptySpaceSkipping, &countSamples, &threads, &cache})
         addProperty(*p);
     for (Property* p : rt.all()) addProperty(*p);
-    samplingRate.setQualityKnob();
-    ertThreshold.setQualityKnob();
-    gradient.setQualityKnob();
-    lighting.setQualityKnob();
     referenceRate.setQualityKnob();
-    shadowSamplingRate.setQualityKnob();
     referenceShadowRate.setQualityKnob();
 }
 

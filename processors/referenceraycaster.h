@@ -8,6 +8,7 @@
 #include "core/processor.h"
 #include "core/properties.h"
 #include "core/shadowdata.h"
+#include "processors/raycastingproperties.h"
 #include "processors/raytracingproperties.h"
 
 namespace lucent {
@@ -45,7 +46,7 @@ namespace lucent {
 ///                 double with converged hits; depth 0 (the default) is the Raycaster's model.
 ///   threads       worker threads (0..64, 0 = all cores); the image does not depend on it.
 ///   cache         read and write the on-disk reference cache (default true).
-class ReferenceRaycaster : public Processor {
+class ReferenceRaycaster : public Processor, public RaycastingProperties {
     LUCENT_PROCESSOR(ReferenceRaycaster, "ReferenceRaycaster", "Rendering",
                      "Converged double-precision CPU reference of the Raycaster")
 public:
@@ -65,31 +66,11 @@ public:
     Inport<ColorBleedingData> colorBleeding{"colorBleeding", "color bleeding (unused)", true};
     Outport<RenderTarget> image{"image", "reference image"};
 
-    FloatProperty samplingRate;
+    // samplingRate .. countSamples come from RaycastingProperties (Role::Reference); the
+    // reference's own:
     FloatProperty referenceRate;
     OptionProperty referenceGradient;
-    FloatProperty ertThreshold;
-    ColorProperty background;
-    CameraProperty camera;
-    OptionProperty shading;
-    BoolProperty ambient;
-    BoolProperty diffuse;
-    BoolProperty specular;
-    OptionProperty lighting;
-    FloatProperty ka;
-    FloatProperty kd;
-    FloatProperty ks;
-    FloatProperty shininess;
-    LightProperty light;
-    OptionProperty gradient;
-    OptionProperty gradientSource;
-    OptionProperty shadows;
-    FloatProperty shadowSamplingRate;
-    FloatProperty shadowThreshold;
-    FloatProperty shadowBias;
     FloatProperty referenceShadowRate;
-    BoolProperty emptySpaceSkipping;
-    BoolProperty countSamples;
     IntProperty threads;
     BoolProperty cache;
     /// The RayTracer's properties, depth 0 by default (the plain Raycaster's image).
