@@ -52,10 +52,14 @@ const char* kSweepHelp =
     "  --plugin-dir DIR            also load plugins from DIR (repeatable)\n"
     "\n"
     "Timing: each frame invalidates the processors that own a camera (what a camera move\n"
-    "re-runs) and evaluates up to the sinks' inputs, so file writing is not timed.\n";
+    "re-runs) and evaluates up to the sinks' inputs, so file writing is not timed. The\n"
+    "timed frames of up to 8 configurations at a time alternate, so that their ratios hold\n"
+    "on a busy machine.\n";
 
 constexpr int kMaxConfigs = 10000;
 constexpr int kMaxFrames = 100000;
+/// Configurations whose timed frames alternate (the networks of one batch are held at once).
+constexpr std::size_t kInterleavedConfigs = 8;
 
 std::string format(const char* fmt, double v) {
     if (std::isnan(v)) return "nan";
@@ -636,91 +640,115 @@ int sweepCommand(Args& args) {
         return references.emplace(key, std::move(ref)).first->second;
     };
 
-    std::vector<Row> rows;
-    for (std::size_t ci = 0; ci < configs.size(); ++ci) {
-        const Config& c = configs[ci];
-        const Reference& ref = renderReference(c);
-        if (progress)
-            std::cerr << "lucent sweep: [" << ci + 1 << "/" << configs.size() << "] " << c.id << "\n";
-        fs::path dir = outDir / c.id;
-        createFolder(dir);
-
-        auto fail = [&](const std::string& msg) {
-            Row r;
-            r.config = &c;
-            r.error = msg;
-            rows.push_back(r);
-            errors.push_back(c.id + ": " + msg);
-        };
-
-        auto net = load(networkPath);
-        apply(*net, c, false);
-        net->setOutputDirectory(dir);
-        auto problems = net->validate();
-        if (!problems.empty()) {
-            fail(problemsText(*net, problems));
-            continue;
-        }
-        Evaluator ev(*net, rt.gl.get(), rt.shaders.get());
-        EvaluationReport first = ev.evaluate();
-        if (!first.ok()) {
-            fail(join(first.errors, "; "));
-            continue;
-        }
-
-        // Timed frames: what a camera move re-runs, up to the sinks' inputs (no file writing).
-        FramePlan plan = planFrames(*net, ev);
-        const std::vector<Processor*>& targets = plan.targets;
-        const std::vector<Processor*>& moving = plan.moving;
+    // The configurations are set up and run once (their images) in batches of
+    // kInterleavedConfigs; then the timed frames of a batch go round its configurations in
+    // turn, as `lucent bench --vary` does, so that load from elsewhere on the machine falls
+    // on all of them alike. A batch bounds the networks held at once.
+    struct Live {
+        const Config* config = nullptr;
+        fs::path dir;
+        std::unique_ptr<Network> net;
+        std::unique_ptr<Evaluator> ev;
+        FramePlan plan;
+        std::vector<fs::path> outputs;
         std::vector<double> wall, gpu;
-        std::string frameError;
-        for (int f = 0; f < frameCount && frameError.empty(); ++f) {
-            for (auto* p : moving) p->invalidate(InvalidationLevel::InvalidResult);
-            EvaluationReport rep = ev.evaluate(targets);
-            if (!rep.ok()) frameError = join(rep.errors, "; ");
-            wall.push_back(rep.wallMs);
-            double sum = 0.0;
-            bool any = false;
-            for (auto& r : rep.runs)
-                if (r.ran && std::isfinite(r.gpuMs)) {
-                    sum += r.gpuMs;
-                    any = true;
-                }
-            if (any) gpu.push_back(sum);
-        }
-        if (!frameError.empty()) {
-            fail("timed frame: " + frameError);
-            continue;
-        }
-
-        auto images = imagesByName(first.outputs, dir);
-        if (images.empty()) {
-            fail("wrote no image (the network needs an ImageWriter)");
-            continue;
-        }
-        for (auto& [name, path] : images) {
-            Row r;
-            r.config = &c;
-            r.image = name;
-            r.imagePath = path;
-            r.medianMs = median(wall);
-            r.gpuMs = median(gpu);
-            auto match = ref.images.find(name);
-            if (match == ref.images.end()) {
-                std::vector<std::string> names;
-                for (auto& [n, p] : ref.images) names.push_back(n);
-                r.error = "no reference image '" + name + "' (the reference wrote: " + join(names, ", ") + ")";
-            } else {
-                r.referencePath = match->second;
-                try {
-                    r.m = compareImages(readImage(path), readImage(match->second));
-                    r.compared = true;
-                } catch (const Error& e) {
-                    r.error = name + " vs the reference: " + e.what();
-                }
+        std::string error;  // set up, first run or timed frame failed
+    };
+    std::vector<Row> rows;
+    for (std::size_t batch = 0; batch < configs.size(); batch += kInterleavedConfigs) {
+        const std::size_t end = std::min(configs.size(), batch + kInterleavedConfigs);
+        std::vector<Live> live(end - batch);
+        for (std::size_t ci = batch; ci < end; ++ci) {
+            Live& l = live[ci - batch];
+            const Config& c = configs[ci];
+            l.config = &c;
+            renderReference(c);
+            if (progress)
+                std::cerr << "lucent sweep: [" << ci + 1 << "/" << configs.size() << "] " << c.id << "\n";
+            l.dir = outDir / c.id;
+            createFolder(l.dir);
+            l.net = load(networkPath);
+            apply(*l.net, c, false);
+            l.net->setOutputDirectory(l.dir);
+            auto problems = l.net->validate();
+            if (!problems.empty()) {
+                l.error = problemsText(*l.net, problems);
+                continue;
             }
-            if (!r.error.empty()) errors.push_back(c.id + ": " + r.error);
-            rows.push_back(r);
+            l.ev = std::make_unique<Evaluator>(*l.net, rt.gl.get(), rt.shaders.get());
+            EvaluationReport first = l.ev->evaluate();
+            if (!first.ok()) {
+                l.error = join(first.errors, "; ");
+                continue;
+            }
+            l.outputs = first.outputs;
+            // Timed frames: what a camera move re-runs, up to the sinks' inputs (no file
+            // writing).
+            l.plan = planFrames(*l.net, *l.ev);
+        }
+        for (int f = 0; f < frameCount; ++f)
+            for (Live& l : live) {
+                if (!l.error.empty()) continue;
+                for (auto* p : l.plan.moving) p->invalidate(InvalidationLevel::InvalidResult);
+                EvaluationReport rep = l.ev->evaluate(l.plan.targets);
+                if (!rep.ok()) {
+                    l.error = "timed frame: " + join(rep.errors, "; ");
+                    continue;
+                }
+                l.wall.push_back(rep.wallMs);
+                double sum = 0.0;
+                bool any = false;
+                for (auto& r : rep.runs)
+                    if (r.ran && std::isfinite(r.gpuMs)) {
+                        sum += r.gpuMs;
+                        any = true;
+                    }
+                if (any) l.gpu.push_back(sum);
+            }
+
+        for (Live& l : live) {
+            const Config& c = *l.config;
+            auto fail = [&](const std::string& msg) {
+                Row r;
+                r.config = &c;
+                r.error = msg;
+                rows.push_back(r);
+                errors.push_back(c.id + ": " + msg);
+            };
+            if (!l.error.empty()) {
+                fail(l.error);
+                continue;
+            }
+            auto images = imagesByName(l.outputs, l.dir);
+            if (images.empty()) {
+                fail("wrote no image (the network needs an ImageWriter)");
+                continue;
+            }
+            const Reference& ref = renderReference(c);
+            for (auto& [name, path] : images) {
+                Row r;
+                r.config = &c;
+                r.image = name;
+                r.imagePath = path;
+                r.medianMs = median(l.wall);
+                r.gpuMs = median(l.gpu);
+                auto match = ref.images.find(name);
+                if (match == ref.images.end()) {
+                    std::vector<std::string> names;
+                    for (auto& [n, p] : ref.images) names.push_back(n);
+                    r.error = "no reference image '" + name + "' (the reference wrote: " + join(names, ", ") + ")";
+                } else {
+                    r.referencePath = match->second;
+                    try {
+                        r.m = compareImages(readImage(path), readImage(match->second));
+                        r.compared = true;
+                    } catch (const Error& e) {
+                        r.error = name + " vs the reference: " + e.what();
+                    }
+                }
+                if (!r.error.empty()) errors.push_back(c.id + ": " + r.error);
+                rows.push_back(r);
+            }
         }
     }
 

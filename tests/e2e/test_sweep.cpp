@@ -114,6 +114,37 @@ TEST(SweepTest, TwoVariesRenderTheCartesianProductAndJsonListsRows) {
     fs::remove_all(dir);
 }
 
+// Ten configurations: more than one batch of interleaved ones (8). Every other one fails at
+// run time (precomputed gradients with no GradientPrecompute): the rows keep the product's
+// order across the batches, each failure in its place, named, and the exit code is 1.
+TEST(SweepTest, RowsKeepTheirOrderAcrossInterleavedBatchesWithFailuresInPlace) {
+    auto dir = freshDir("sweep-batches");
+    auto r = runLucent("sweep " + network("procedural-cube.xml") +
+                       " --vary raycaster.samplingRate=0.5,1,2,3,4" +
+                       " --vary raycaster.gradient=central,precomputed --vary raycaster.shading=phong" +
+                       " --reference " + network("procedural-cube.xml") +
+                       " --size 16x16 --frames 2 --out " + quoted(dir));
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    auto rows = readCsv(dir / "sweep.csv");
+    ASSERT_EQ(rows.size(), 11u) << slurp(dir / "sweep.csv");
+    const char* rates[] = {"0.5", "1", "2", "3", "4"};
+    for (int i = 0; i < 10; ++i) {
+        const auto& row = rows[std::size_t(i) + 1];
+        const bool precomputed = i % 2 == 1;
+        EXPECT_EQ(row[0], std::string("samplingRate-") + rates[i / 2] + "_gradient-" +
+                              (precomputed ? "precomputed" : "central") + "_shading-phong");
+        if (precomputed) {
+            EXPECT_EQ(row[1], "nan") << row[0];
+            EXPECT_TRUE(contains(r.out, row[0] + ": 'raycaster' (Raycaster) failed in process: gradient is "
+                                                 "'precomputed'")) << r.out;
+        } else {
+            EXPECT_GT(std::stod(row[1]), 0.0) << row[0];
+            EXPECT_TRUE(std::isfinite(std::stod(row[3]))) << row[0];
+        }
+    }
+    fs::remove_all(dir);
+}
+
 TEST(SweepTest, SeveralWritersAddAnImageColumn) {
     auto dir = freshDir("sweep-images");
     auto r = runLucent("sweep " + network("entryexitpoints.xml") +
