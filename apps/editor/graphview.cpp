@@ -11,6 +11,7 @@
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QMimeData>
+#include <QResizeEvent>
 #include <QPainter>
 #include <QScrollBar>
 #include <QStyleOptionGraphicsItem>
@@ -156,7 +157,11 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget
     for (auto* port : ports_) {
         QPointF c = port->pos();
         QRectF label(c.x() - kPortSpacing / 2, port->isInport() ? 4 : height_ - 15, kPortSpacing, 10);
-        painter->drawText(label, Qt::AlignCenter, qstr(port->port().name()));
+        // Names longer than the spacing are elided, so neighbours never overlap (the port's
+        // tooltip has the whole name).
+        const QString text = QFontMetricsF(painter->font())
+                                 .elidedText(qstr(port->port().name()), Qt::ElideRight, kPortSpacing - 4);
+        painter->drawText(label, Qt::AlignCenter, text);
     }
 }
 
@@ -514,6 +519,7 @@ GraphView::GraphView(GraphScene* scene, QWidget* parent) : QGraphicsView(scene, 
 }
 
 void GraphView::fitAll() {
+    fitOnResize_ = true;
     QRectF bounds;
     for (auto* item : scene()->items())
         if (dynamic_cast<NodeItem*>(item)) bounds |= item->sceneBoundingRect();
@@ -555,7 +561,13 @@ void GraphView::keyPressEvent(QKeyEvent* e) {
     QGraphicsView::keyPressEvent(e);
 }
 
+void GraphView::resizeEvent(QResizeEvent* e) {
+    QGraphicsView::resizeEvent(e);
+    if (fitOnResize_) fitAll();
+}
+
 void GraphView::wheelEvent(QWheelEvent* e) {
+    fitOnResize_ = false;  // the user's own zoom from now on
     double factor = std::pow(1.15, e->angleDelta().y() / 120.0);
     double s = transform().m11() * factor;
     if (s < 0.1 || s > 4.0) return;
@@ -565,6 +577,7 @@ void GraphView::wheelEvent(QWheelEvent* e) {
 void GraphView::mousePressEvent(QMouseEvent* e) {
     // Middle drag pans; left drag on the background selects with a rubber band.
     if (e->button() == Qt::MiddleButton) {
+        fitOnResize_ = false;  // the user's own view from now on
         panning_ = true;
         panLast_ = e->position().toPoint();
         setCursor(Qt::ClosedHandCursor);

@@ -163,8 +163,12 @@ class GraphView : public QGraphicsView {
     Q_OBJECT
 public:
     GraphView(GraphScene* scene, QWidget* parent = nullptr);
-    /// Shows every node, never magnified beyond 1:1.
+    /// Shows every node, never magnified beyond 1:1. Until the user zooms or pans, the view
+    /// fits again whenever it is resized (the window's first layout comes after a network
+    /// is opened, so a fit at opening time alone would frame the wrong viewport).
     void fitAll();
+    /// Whether the view still follows its size (no zoom or pan since the last fitAll).
+    bool fitsOnResize() const { return fitOnResize_; }
     /// Scene position at the view's center (where palette double-clicks add nodes).
     QPointF centerScenePos() const;
 
@@ -175,10 +179,12 @@ protected:
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
 
 private:
     GraphScene* graph_;
     bool panning_ = false;
+    bool fitOnResize_ = true;
     QPoint panLast_;
 };
 

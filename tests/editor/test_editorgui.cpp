@@ -13,6 +13,8 @@
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QTest>
+#include <QWheelEvent>
+#include <QApplication>
 
 #include "apps/editor/canvas.h"
 #include "apps/editor/editordocument.h"
@@ -135,6 +137,33 @@ private slots:
         QTest::mouseRelease(canvas, Qt::LeftButton, {}, c + QPoint(60, 0));
         r.setAdaptiveResolution(true);
         r.setInteractiveBudget(100.0);
+    }
+
+    // The graph shows every node once the window has its size (not just the size it had when
+    // the file was opened), and keeps doing so on resizes until the user zooms.
+    void graphFitsEveryNodeAfterLayoutUntilTheUserZooms() {
+        auto* view = window_->findChild<GraphView*>();
+        QVERIFY(view);
+        auto allNodesVisible = [&] {
+            const QRectF visible = view->mapToScene(view->viewport()->rect()).boundingRect();
+            int nodes = 0;
+            for (auto* item : view->scene()->items()) {
+                if (!dynamic_cast<NodeItem*>(item)) continue;
+                ++nodes;
+                if (!visible.contains(item->sceneBoundingRect())) return false;
+            }
+            return nodes == 5;
+        };
+        QVERIFY(view->fitsOnResize());
+        QVERIFY(allNodesVisible());
+        view->resize(view->width() / 2, view->height() / 2);
+        QVERIFY(allNodesVisible());
+        QWheelEvent zoom(QPointF(10, 10), view->mapToGlobal(QPointF(10, 10)), QPoint(), QPoint(0, 480),
+                         Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view->viewport(), &zoom);
+        QVERIFY(!view->fitsOnResize());
+        view->fitAll();
+        QVERIFY(view->fitsOnResize());
     }
 
     void draggingBetweenPortsConnects() {
