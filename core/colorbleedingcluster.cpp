@@ -295,7 +295,6 @@ namespace {
 constexpr char kMagic[8] = {'L', 'U', 'C', 'L', 'H', 'C', '\0', '\0'};
 constexpr std::uint32_t kFormatVersion = 1;
 
-
 template <class T> void append(std::string& out, const T& v) {
     out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }

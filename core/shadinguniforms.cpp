@@ -1,11 +1,10 @@
 #include "core/shadinguniforms.h"
 
-#include <algorithm>
-
 #include "core/camera.h"
 #include "core/gl/glprogram.h"
 #include "core/light.h"
 #include "core/lightframe.h"
+#include "core/reference/referenceshading.h"
 #include "core/scene.h"
 
 namespace lucent {
@@ -74,11 +73,7 @@ void setDistantShadingUniforms(Program& program, const Light& l, const Camera& c
     glm::dvec3 toLight = point ? glm::dvec3(l.position) - c : glm::dvec3(l.position);
     const double d = glm::length(toLight);
     glm::dvec3 L = d > 1e-12 ? toLight / d : V;  // a light on the centre: lit head-on
-    double att = 1.0;
-    if (point) {
-        glm::dvec3 k(l.attenuation);
-        att = 1.0 / std::max(k.x + k.y * d + k.z * d * d, 1e-12);
-    }
+    const double att = referenceAttenuation(l, c);  // the model's, at the centre
     glm::dvec3 h = V + L;
     // The light opposite the viewer: no half vector; the shader then uses N, as per sample.
     glm::dvec3 H = glm::length(h) >= 1e-6 ? glm::normalize(h) : glm::dvec3(0.0);

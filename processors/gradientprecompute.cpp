@@ -5,9 +5,24 @@
 
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
-#include "processors/raycaster.h"
+#include "core/shadinguniforms.h"
 
 namespace lucent {
+
+namespace {
+/// The texture of a `format` value and its image format qualifier in the compute shader.
+struct TexelFormat {
+    GLenum internal;
+    const char* qualifier;
+};
+const TexelFormat& texelFormat(const std::string& format) {
+    static const std::map<std::string, TexelFormat> formats{{"float16", {GL_RGBA16F, "rgba16f"}},
+                                                            {"float32", {GL_RGBA32F, "rgba32f"}},
+                                                            {"snorm8", {GL_RGBA8_SNORM, "rgba8_snorm"}},
+                                                            {"unorm8", {GL_RGBA8, "rgba8"}}};
+    return formats.at(format);  // the option property holds one of these
+}
+}  // namespace
 
 GradientPrecompute::GradientPrecompute()
     : method("method", "Method", "Gradient estimator", gradientFilterOptions(), "sobel",
@@ -37,18 +52,11 @@ GradientPrecompute::GradientPrecompute()
 void GradientPrecompute::process(ProcessContext& ctx) {
     auto vol = volume.data();
     const std::string& f = format.get();
+    const TexelFormat& t = texelFormat(f);
     const bool offsetBinary = f == "unorm8";
     const bool packed = f == "snorm8" || offsetBinary;
-    const GLenum internal = offsetBinary ? GL_RGBA8
-                            : packed     ? GL_RGBA8_SNORM
-                            : f == "float16" ? GL_RGBA16F
-                                             : GL_RGBA32F;
     std::map<std::string, std::string> defines{
-        {"GRADIENT_METHOD", gradientMethodDefine(method.get())},
-        {"GRADIENT_FORMAT", offsetBinary ? "rgba8"
-                            : packed     ? "rgba8_snorm"
-                            : f == "float16" ? "rgba16f"
-                                             : "rgba32f"}};
+        {"GRADIENT_METHOD", gradientMethodDefine(method.get())}, {"GRADIENT_FORMAT", t.qualifier}};
     if (packed) defines["GRADIENT_PACKED"] = "1";
     if (offsetBinary) defines["GRADIENT_OFFSET_BINARY"] = "1";
     auto program = ctx.shaders->program({"", "", "gradientprecompute.comp", defines});
@@ -63,17 +71,17 @@ void GradientPrecompute::process(ProcessContext& ctx) {
                                       : !packed && (f == "float32" || vol->type() == VoxelType::UInt8));
     out->valueError = out->carriesValue && f == "float16" ? 1.0f / 2048.0f : 0.0f;
     program->setUniform("packedScale", GradientVolume::kPackedScale);
-    out->texture = std::make_shared<Texture3D>(vol->dims(), internal, GL_RGBA, GL_FLOAT, nullptr);
+    out->texture = std::make_shared<Texture3D>(vol->dims(), t.internal, GL_RGBA, GL_FLOAT, nullptr);
 
     glm::vec3 dims(vol->dims());
     program->setUniform("dims", vol->dims());
     program->setUniform("voxelStep", 1.0f / dims);
     program->setUniform("volumeToTF", volumeTextureToTF(*vol));
     vol->texture().bind(2);
-    glBindImageTexture(0, out->texture->id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, internal);
+    glBindImageTexture(0, out->texture->id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, t.internal);
     program->dispatch((vol->dims().x + 7) / 8, (vol->dims().y + 7) / 8, (vol->dims().z + 3) / 4);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, internal);
+    glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, t.internal);
     gradients.setData(std::move(out));
 }
 

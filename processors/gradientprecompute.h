@@ -11,14 +11,15 @@ namespace lucent {
 /// a camera, light or transfer-function change does not re-run it.
 /// Inport   volume.
 /// Outport  gradients: RGBA16F/RGBA32F 3D texture, xyz = gradient in voxel units, w = the
-///          volume's value (core/gradientvolume.h), or RGBA8_SNORM (snorm8).
+///          volume's value (core/gradientvolume.h), or RGBA8_SNORM (snorm8), or RGBA8 (unorm8:
+///          the packed direction in offset binary, w the volume's value).
 /// Properties:
 ///   method      forward | backward | central | sobel | filteredSobel (default sobel): the
 ///               filter's cost is paid once here instead of per sample.
 ///   format      float16 (8 bytes per voxel, default) | float32 (16 bytes per voxel) |
-///               snorm8 (4 bytes per voxel).
+///               snorm8 | unorm8 (4 bytes per voxel).
 ///   carryValue  (default true) offer w as the volume's value where it is exact enough
-///               (float32; float16 of an 8-bit volume): a shaded sample then reads value and
+///               (float32; float16 or unorm8 of an 8-bit volume): a shaded sample reads value and
 ///               gradient with one fetch instead of two. Off: the raycaster fetches the
 ///               volume too (the comparison of docs/performance.md).
 class GradientPrecompute : public Processor {

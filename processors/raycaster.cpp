@@ -20,7 +20,6 @@ std::string shadowModeDefine(const std::string& key) {
     if (key == "shadowVolume") return "SHADOW_VOLUME";
     return "SHADOW_NONE";
 }
-
 }  // namespace
 
 Raycaster::Raycaster() : RaycastingProperties(Role::Gpu) {

@@ -10,7 +10,6 @@
 #include "core/gradientvolume.h"
 #include "core/processor.h"
 #include "core/properties.h"
-#include "core/shadinguniforms.h"  // gradientFilterOptions, gradientMethodDefine
 #include "core/shadowdata.h"
 #include "processors/raycastingproperties.h"
 
@@ -136,6 +135,5 @@ protected:
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
 };
-
 
 }  // namespace lucent

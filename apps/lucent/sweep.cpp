@@ -646,6 +646,7 @@ int sweepCommand(Args& args) {
     // on all of them alike. A batch bounds the networks held at once.
     struct Live {
         const Config* config = nullptr;
+        const Reference* reference = nullptr;
         fs::path dir;
         std::unique_ptr<Network> net;
         std::unique_ptr<Evaluator> ev;
@@ -662,7 +663,7 @@ int sweepCommand(Args& args) {
             Live& l = live[ci - batch];
             const Config& c = configs[ci];
             l.config = &c;
-            renderReference(c);
+            l.reference = &renderReference(c);
             if (progress)
                 std::cerr << "lucent sweep: [" << ci + 1 << "/" << configs.size() << "] " << c.id << "\n";
             l.dir = outDir / c.id;
@@ -724,7 +725,7 @@ int sweepCommand(Args& args) {
                 fail("wrote no image (the network needs an ImageWriter)");
                 continue;
             }
-            const Reference& ref = renderReference(c);
+            const Reference& ref = *l.reference;
             for (auto& [name, path] : images) {
                 Row r;
                 r.config = &c;
