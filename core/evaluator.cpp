@@ -21,6 +21,13 @@ const ProcessorRun* EvaluationReport::find(const std::string& name) const {
     return nullptr;
 }
 
+std::optional<double> EvaluationReport::gpuMs() const {
+    std::optional<double> sum;
+    for (auto& r : runs)
+        if (r.ran && std::isfinite(r.gpuMs)) sum = sum.value_or(0.0) + r.gpuMs;
+    return sum;
+}
+
 std::vector<std::string> EvaluationReport::ranNames() const {
     std::vector<std::string> out;
     for (auto& r : runs)

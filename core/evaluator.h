@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct EvaluationReport {
     bool ok() const { return errors.empty(); }
     const ProcessorRun* find(const std::string& name) const;
     std::vector<std::string> ranNames() const;
+    /// The GL time of the frame: the sum over the processors that ran and were timed on the
+    /// GPU; none when no processor was.
+    std::optional<double> gpuMs() const;
 };
 
 class Evaluator : public NetworkObserver {

@@ -1,6 +1,5 @@
 #include "core/fileutil.h"
 
-#include <cstdlib>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,6 +14,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/paths.h"
 
 namespace lucent {
 
@@ -110,10 +110,7 @@ std::string readFile(const std::filesystem::path& path) {
 }
 
 std::filesystem::path cacheDirectory(const std::string& kind) {
-    auto env = [](const char* name) {
-        const char* v = std::getenv(name);
-        return v ? std::string(v) : std::string();
-    };
+    auto env = environmentValue;
     if (auto d = env("LUCENT_CACHE_DIR"); !d.empty()) return std::filesystem::path(d) / kind;
     if (auto d = env("XDG_CACHE_HOME"); !d.empty()) return std::filesystem::path(d) / "lucent" / kind;
     if (auto d = env("HOME"); !d.empty()) return std::filesystem::path(d) / ".cache" / "lucent" / kind;

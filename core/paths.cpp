@@ -2,7 +2,10 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <system_error>
+
+#include "core/strutil.h"
 
 #ifndef LUCENT_BUILD_LIB_DIR
 #define LUCENT_BUILD_LIB_DIR ""
@@ -32,6 +35,18 @@ bool runningFromBuildTree() {
 std::filesystem::path installPrefix() {
     if (runningFromBuildTree()) return {};
     return coreLibraryDirectory().parent_path();
+}
+
+std::string environmentValue(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? std::string(v) : std::string();
+}
+
+std::vector<std::filesystem::path> environmentPathList(const char* name) {
+    std::vector<std::filesystem::path> out;
+    for (auto& part : split(environmentValue(name), ':'))
+        if (!part.empty()) out.emplace_back(part);
+    return out;
 }
 
 }  // namespace lucent

@@ -3,7 +3,6 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <cstdlib>
 
 #include "core/error.h"
 #include "core/paths.h"
@@ -32,10 +31,7 @@ std::vector<std::filesystem::path> PluginManager::defaultSearchPaths() {
     } else {
         out.push_back(prefix / "lib/lucent/plugins");
     }
-    if (const char* env = std::getenv("LUCENT_PLUGIN_PATH")) {
-        for (auto& part : split(env, ':'))
-            if (!part.empty()) out.emplace_back(part);
-    }
+    for (auto& dir : environmentPathList("LUCENT_PLUGIN_PATH")) out.push_back(dir);
     return out;
 }
 

@@ -205,22 +205,16 @@ int benchCommand(Args& args) {
         }
         if (!timed) return;
         r.frameMs.push_back(rep.wallMs);
-        double gpuSum = 0.0;
-        bool anyGpu = false;
         for (auto& run : rep.runs) {
             ProcessorTimes& t = r.perProcessor[run.processor];
             t.gpuBytes = run.gpuBytes;
             if (!run.ran) continue;
             ++t.runs;
             t.cpu.push_back(run.cpuMs);
-            if (std::isfinite(run.gpuMs)) {
-                t.gpu.push_back(run.gpuMs);
-                gpuSum += run.gpuMs;
-                anyGpu = true;
-            }
+            if (std::isfinite(run.gpuMs)) t.gpu.push_back(run.gpuMs);
             for (auto& [k, v] : run.stats) t.stats[k].push_back(v);
         }
-        if (anyGpu) r.gpuMs.push_back(gpuSum);
+        if (auto gpu = rep.gpuMs()) r.gpuMs.push_back(*gpu);
     };
     for (std::size_t c = 0; c < results.size(); ++c) {
         ConfigResult& r = results[c];

@@ -697,14 +697,7 @@ int sweepCommand(Args& args) {
                     continue;
                 }
                 l.wall.push_back(rep.wallMs);
-                double sum = 0.0;
-                bool any = false;
-                for (auto& r : rep.runs)
-                    if (r.ran && std::isfinite(r.gpuMs)) {
-                        sum += r.gpuMs;
-                        any = true;
-                    }
-                if (any) l.gpu.push_back(sum);
+                if (auto gpu = rep.gpuMs()) l.gpu.push_back(*gpu);
             }
 
         for (Live& l : live) {

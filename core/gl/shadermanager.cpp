@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <regex>
@@ -154,17 +153,7 @@ struct Preprocessor {
 }  // namespace
 
 std::vector<fs::path> defaultShaderPaths() {
-    std::vector<fs::path> paths;
-    if (const char* env = std::getenv("LUCENT_SHADER_PATH")) {
-        std::string s(env);
-        std::size_t start = 0;
-        while (start <= s.size()) {
-            std::size_t end = s.find(':', start);
-            if (end == std::string::npos) end = s.size();
-            if (end > start) paths.emplace_back(s.substr(start, end - start));
-            start = end + 1;
-        }
-    }
+    std::vector<fs::path> paths = environmentPathList("LUCENT_SHADER_PATH");
     // An installed Lucent uses its own shaders, wherever the tree was moved; a build tree
     // uses the source tree's, so edits to shaders/ take effect without a rebuild.
     fs::path prefix = installPrefix();

@@ -1,7 +1,6 @@
 #include "core/reference/referencecache.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -9,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/fileutil.h"
+#include "core/paths.h"
 #include "core/reference/referencehash.h"
 #include "core/strutil.h"
 #include "core/transferfunction.h"
@@ -21,11 +21,6 @@ namespace {
 constexpr char kMagic[8] = {'L', 'U', 'C', 'R', 'E', 'F', '\0', '\0'};
 constexpr std::uint32_t kFormatVersion = 1;
 constexpr std::size_t kHeaderBytes = sizeof kMagic + 6 * sizeof(std::uint32_t);
-
-std::string envValue(const char* name) {
-    const char* v = std::getenv(name);
-    return v ? std::string(v) : std::string();
-}
 
 void appendU32(std::string& out, std::uint32_t v) {
     char b[4];
@@ -49,7 +44,7 @@ std::string formatDVec(const glm::dvec4& v) {
 std::filesystem::path referenceCacheDirectory() { return cacheDirectory("reference"); }
 
 bool referenceCacheEnabled() {
-    std::string v = envValue("LUCENT_NO_REFERENCE_CACHE");
+    std::string v = environmentValue("LUCENT_NO_REFERENCE_CACHE");
     return v.empty() || v == "0";
 }
 

@@ -62,7 +62,62 @@ struct RaycasterAndTracer {
     RayTracer& rt() { return dynamic_cast<RayTracer&>(*traced.rc); }
 };
 
+/// Entry and exit points that coincide in every pixel: rays that graze the box (entry =
+/// exit, likelier with 16-bit points) at `point`.
+class GrazingPoints : public Processor {
+    LUCENT_PROCESSOR(GrazingPoints, "GrazingPoints", "Test", "entry = exit everywhere")
+public:
+    GrazingPoints() {
+        addPort(entry);
+        addPort(exit);
+    }
+    void process(ProcessContext& ctx) override {
+        for (Outport<RenderTarget>* port : {&entry, &exit}) {
+            auto t = std::make_shared<RenderTarget>(ctx.imageSize, EntryExitPoints::kFormat, 1,
+                                                    RenderTarget::Depth::None);
+            t->clear(glm::vec4(point, 1.0f));
+            port->setData(t);
+        }
+    }
+    Outport<RenderTarget> entry{"entry"};
+    Outport<RenderTarget> exit{"exit"};
+    glm::vec3 point{0.5f, 0.5f, 0.25f};
+};
+
 }  // namespace
+
+// A ray whose entry and exit points coincide has no length: no sample and no view vector
+// (normalize(0) is NaN, and a NaN color times a zero opacity is still NaN). Both the
+// Raycaster and the RayTracer's primary pass show the background there. The point lies in
+// the sphere's opaque shell, where the gradient is not zero, so without the guard the
+// RayTracer would shade a sample with a NaN view vector.
+TEST(RayTracer, GrazingRaysWithEntryAtExitShowTheBackground) {
+    for (bool traced : {false, true}) {
+        Scene s(shape("sphere", 32));
+        if (traced) s.useRayTracer();
+        s.net->setImageSize({16, 16});
+        s.tf->keys.fromString(kSphereTF);
+        phong(*s.rc);
+        s.net->disconnect(s.eep->entry, s.rc->entry);
+        s.net->disconnect(s.eep->exit, s.rc->exit);
+        auto& points = add<GrazingPoints>(*s.net, "grazing");
+        s.net->connect(points.entry, s.rc->entry);
+        s.net->connect(points.exit, s.rc->exit);
+        s.run();
+        const Image& img = s.grab->image;
+        ASSERT_EQ(img.pixels.size(), std::size_t(16 * 16 * 4));
+        for (std::size_t i = 0; i < img.pixels.size(); i += 4) {
+            const float expected[4] = {0.1f, 0.1f, 0.15f, 1.0f};  // phong()'s background
+            for (int c = 0; c < 4; ++c)
+                ASSERT_NEAR(img.pixels[i + c], expected[c], 1e-6)
+                    << (traced ? "RayTracer" : "Raycaster") << " pixel " << i / 4 << " channel " << c;
+        }
+        // Nothing contributed, so no depth either. (On llvmpipe this is what tells the guard
+        // apart: its arithmetic turns the NaN times the zero opacity into 0.)
+        for (float d : s.rc->image.data()->depth().readFloats(1))
+            ASSERT_EQ(d, 1.0f) << (traced ? "RayTracer" : "Raycaster");
+    }
+}
 
 // Depth 0 runs the Raycaster's shader with the ray-tracing frame around it; r = t = 0 at
 // depth 2 finds hits but gives them no weight. The acceptance bound is 1/255; measured 0 and

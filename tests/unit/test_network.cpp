@@ -311,3 +311,20 @@ TEST(EvaluatorTest, ClearedOutputsReachDownstream) {
     EXPECT_EQ(rep.find("sink")->note, "inputs not ready") << "not 'valid' with a stale value";
     EXPECT_FALSE(c.sink->in.hasData());
 }
+
+// A frame's GL time (lucent bench and sweep): processors that ran and have a time, no others.
+TEST(EvaluatorTest, ReportGpuTimeSumsTheTimedRunsOnly) {
+    EvaluationReport rep;
+    EXPECT_FALSE(rep.gpuMs().has_value());
+    ProcessorRun ran, notRun, nonsense;
+    ran.ran = true;
+    ran.gpuMs = 2.5;
+    notRun.gpuMs = 100.0;  // a processor that was valid: no time of this frame
+    nonsense.ran = true;
+    nonsense.gpuMs = std::nan("");
+    rep.runs = {ran, notRun, nonsense};
+    EXPECT_FALSE(!rep.gpuMs());
+    EXPECT_DOUBLE_EQ(*rep.gpuMs(), 2.5);
+    rep.runs = {notRun, nonsense};
+    EXPECT_FALSE(rep.gpuMs().has_value());
+}
