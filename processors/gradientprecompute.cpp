@@ -55,6 +55,24 @@ void GradientPrecompute::process(ProcessContext& ctx) {
     const TexelFormat& t = texelFormat(f);
     const bool offsetBinary = f == "unorm8";
     const bool packed = f == "snorm8" || offsetBinary;
+    // unorm8's w is an 8-bit volume's value exactly; snorm8's w is the direction's length.
+    const bool carries = carryValue.get() &&
+                         (offsetBinary ? vol->type() == VoxelType::UInt8
+                                       : !packed && (f == "float32" || vol->type() == VoxelType::UInt8));
+    const float valueError = carries && f == "float16" ? 1.0f / 2048.0f : 0.0f;
+
+    // carryValue only says whether the raycaster may read w: the texels stay as they are.
+    const std::string key = method.get() + "|" + f;
+    if (computed_ && !volume.hasChanged() && key == computedFor_) {
+        auto same = std::make_shared<GradientVolume>(*computed_);
+        same->carriesValue = carries;
+        same->valueError = valueError;
+        ctx.stats["computed"] = 0.0;
+        computed_ = same;
+        gradients.setData(std::move(same));
+        return;
+    }
+
     std::map<std::string, std::string> defines{
         {"GRADIENT_METHOD", gradientMethodDefine(method.get())}, {"GRADIENT_FORMAT", t.qualifier}};
     if (packed) defines["GRADIENT_PACKED"] = "1";
@@ -65,11 +83,8 @@ void GradientPrecompute::process(ProcessContext& ctx) {
     out->method = method.get();
     out->packed = packed;
     out->offsetBinary = offsetBinary;
-    // unorm8's w is an 8-bit volume's value exactly; snorm8's w is the direction's length.
-    out->carriesValue = carryValue.get() &&
-                        (offsetBinary ? vol->type() == VoxelType::UInt8
-                                      : !packed && (f == "float32" || vol->type() == VoxelType::UInt8));
-    out->valueError = out->carriesValue && f == "float16" ? 1.0f / 2048.0f : 0.0f;
+    out->carriesValue = carries;
+    out->valueError = valueError;
     program->setUniform("packedScale", GradientVolume::kPackedScale);
     out->texture = std::make_shared<Texture3D>(vol->dims(), t.internal, GL_RGBA, GL_FLOAT, nullptr);
 
@@ -82,6 +97,9 @@ void GradientPrecompute::process(ProcessContext& ctx) {
     program->dispatch((vol->dims().x + 7) / 8, (vol->dims().y + 7) / 8, (vol->dims().z + 3) / 4);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, t.internal);
+    ctx.stats["computed"] = 1.0;
+    computed_ = out;
+    computedFor_ = key;
     gradients.setData(std::move(out));
 }
 

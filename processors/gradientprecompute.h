@@ -1,4 +1,7 @@
 #pragma once
+#include <memory>
+#include <string>
+
 #include "core/datatypes.h"
 #include "core/gradientvolume.h"
 #include "core/processor.h"
@@ -21,7 +24,8 @@ namespace lucent {
 ///   carryValue  (default true) offer w as the volume's value where it is exact enough
 ///               (float32; float16 or unorm8 of an 8-bit volume): a shaded sample reads value and
 ///               gradient with one fetch instead of two. Off: the raycaster fetches the
-///               volume too (the comparison of docs/performance.md).
+///               volume too (the comparison of docs/performance.md). Changing it alone
+///               re-uses the computed texels (statistic "computed" 0): they hold the same.
 class GradientPrecompute : public Processor {
     LUCENT_PROCESSOR(GradientPrecompute, "GradientPrecompute", "Volume Processing",
                      "Precomputes per-voxel gradients for raycasters")
@@ -35,6 +39,10 @@ public:
     OptionProperty method;
     OptionProperty format;
     BoolProperty carryValue;
+
+private:
+    std::shared_ptr<const GradientVolume> computed_;  // the last result, for carryValue changes
+    std::string computedFor_;                          // its method and format
 };
 
 }  // namespace lucent

@@ -198,7 +198,8 @@ TEST(ShadingTest, PackedGradientsShadeLikeFloatOnes) {
 // a shaded sample reads value and gradient with one fetch. w holds the voxels exactly
 // (float32, unorm8 of an 8-bit volume) or to 2^-11 (float16: an eighth of an 8-bit step). A float volume gives the same
 // image either way; an 8-bit one differs by llvmpipe's interpolation of R8 texels, coarser
-// than that of float texels (measured RMSE 0.0024 on this scene).
+// than that of float texels (measured RMSE 0.0024 on this scene). Toggling carryValue re-uses
+// the texels.
 TEST(ShadingTest, GradientTexelsCarryTheValueForOneFetchPerSample) {
     PrecomputedScene ps;
     Scene& s = ps.s;
@@ -225,11 +226,14 @@ TEST(ShadingTest, GradientTexelsCarryTheValueForOneFetchPerSample) {
         src.voxelType.set(c.voxelType);
         pre.format.set(c.format);
         pre.carryValue.set(false);
-        s.run();
+        EXPECT_EQ(s.run().find("gradients")->stats.at("computed"), 1.0) << "a new volume or format";
         EXPECT_FALSE(pre.gradients.data()->carriesValue);
         Image twoFetches = s.grab->image;
+        const Texture3D* computedTexels = pre.gradients.data()->texture.get();
         pre.carryValue.set(true);
-        s.run();
+        // The same texels: only what the raycaster may read from them changed.
+        EXPECT_EQ(s.run().find("gradients")->stats.at("computed"), 0.0) << c.voxelType << " " << c.format;
+        EXPECT_EQ(pre.gradients.data()->texture.get(), computedTexels);
         ASSERT_TRUE(pre.gradients.data()->carriesValue) << c.voxelType << " " << c.format;
         double rmse = rmseTo(twoFetches);
         std::printf("  %s volume, %s gradients, one fetch against two: rmse %.3g\n", c.voxelType,
