@@ -39,8 +39,13 @@ void RayTracer::process(ProcessContext& ctx) {
     target_->clear();
     updateOccupancy(in);
     resetSampleCounter();
+    FrameUniforms frame;
+    ViewFrame view = viewFrame(camera.get(), *in.volume, in.size);
+    frame.directionToWorld = glm::mat3(view.textureToWorld);
+    frame.clipToTexture = glm::inverse(view.textureToClip());
+    frame.regions = parseIndexRegions(rt.indexRegions.get());
     int passes = 0;
-    trace(ctx, in, 0, 0, passes);
+    trace(ctx, in, frame, 0, 0, passes);
     readSampleCounter(ctx);
     ctx.stats["passes"] = passes;
     image.setData(target_);
@@ -50,8 +55,24 @@ void RayTracer::process(ProcessContext& ctx) {
 // exit points; k > 0: the rays of kind `kind` that generation k - 1 wrote), adding its
 // weighted colour into the image; then, depth first, the passes of the rays it spawned
 // (each generation's textures are overwritten only after both kinds of its rays are done).
-void RayTracer::trace(ProcessContext& ctx, const Inputs& in, int generation, int kind,
-                      int& passes) {
+void RayTracer::FrameUniforms::set(Program& program, const RayTracingProperties& rt) const {
+    program.setUniform("directionToWorld", directionToWorld);
+    program.setUniform("directionToTexture", glm::inverse(directionToWorld));
+    program.setUniform("clipToTexture", clipToTexture);
+    program.setUniform("skyColor", rt.skyColor.get());
+    program.setUniform("hitValue", rt.hit.get() == "iso" ? rt.isoValue.get() : rt.hitThreshold.get());
+    program.setUniform("reflectivity", rt.effectiveReflectivity());
+    program.setUniform("transmissivity", rt.effectiveTransmissivity());
+    program.setUniform("indexOutside", rt.indexOutside.get());
+    program.setUniform("indexInside", rt.indexInside.get());
+    program.setUniform("indexRegionCount", int(regions.size()));
+    for (std::size_t k = 0; k < regions.size(); ++k)
+        program.setUniform("indexRegions[" + std::to_string(k) + "]",
+                           glm::vec3(regions[k].lo, regions[k].hi, regions[k].n));
+}
+
+void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms& frame,
+                      int generation, int kind, int& passes) {
     const int depth = rt.depth.get();
     const bool spawn = generation < depth;
     auto defines = definesFor(in);
@@ -68,22 +89,7 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, int generation, int
     const bool refract = spawn && defines.count("SPAWN_REFRACT");
     auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", defines});
     setUniforms(*program, in);
-    ViewFrame frame = viewFrame(camera.get(), *in.volume, in.size);
-    glm::mat3 toWorld(frame.textureToWorld);
-    program->setUniform("directionToWorld", toWorld);
-    program->setUniform("directionToTexture", glm::inverse(toWorld));
-    program->setUniform("clipToTexture", glm::inverse(frame.textureToClip()));
-    program->setUniform("skyColor", rt.skyColor.get());
-    program->setUniform("hitValue", rt.hit.get() == "iso" ? rt.isoValue.get() : rt.hitThreshold.get());
-    program->setUniform("reflectivity", rt.effectiveReflectivity());
-    program->setUniform("transmissivity", rt.effectiveTransmissivity());
-    program->setUniform("indexOutside", rt.indexOutside.get());
-    program->setUniform("indexInside", rt.indexInside.get());
-    auto regions = parseIndexRegions(rt.indexRegions.get());
-    program->setUniform("indexRegionCount", int(regions.size()));
-    for (std::size_t k = 0; k < regions.size(); ++k)
-        program->setUniform("indexRegions[" + std::to_string(k) + "]",
-                            glm::vec3(regions[k].lo, regions[k].hi, regions[k].n));
+    frame.set(*program, rt);
     bindInputs(in);
     if (generation > 0) {
         const Generation& g = generations_[std::size_t(generation)];
@@ -144,8 +150,8 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, int generation, int
     ++passes;
     // Rendering into a texture and then sampling it needs no barrier (only image stores do).
     if (!spawn) return;
-    if (reflect) trace(ctx, in, generation + 1, 0, passes);
-    if (refract) trace(ctx, in, generation + 1, 1, passes);
+    if (reflect) trace(ctx, in, frame, generation + 1, 0, passes);
+    if (refract) trace(ctx, in, frame, generation + 1, 1, passes);
 }
 
 }  // namespace lucent

@@ -49,7 +49,15 @@ private:
         std::unique_ptr<Framebuffer> fbo;  // accumulation target + the children's textures (GL: made in process)
         glm::ivec2 size{0};
     };
-    void trace(ProcessContext& ctx, const Inputs& in, int generation, int kind, int& passes);
+    /// What every pass of one frame sets alike, computed once per frame.
+    struct FrameUniforms {
+        glm::mat3 directionToWorld{1.0f};
+        glm::mat4 clipToTexture{1.0f};
+        std::vector<IndexRegion> regions;
+        void set(Program& program, const RayTracingProperties& rt) const;
+    };
+    void trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms& frame, int generation,
+               int kind, int& passes);
     std::array<Generation, 4> generations_;  // [k]: the rays written by generation k - 1
 };
 
