@@ -301,13 +301,10 @@ void spawnStraight(vec3 start, vec3 dir, float b, float weight, bool inside) {
 #endif
 
 #if RAY_INPUT
-// The ray parameter at which origin + s d leaves [0,1]^3 (origin inside).
-float boxExit(vec3 o, vec3 d) {
-    float s = 1e30;
-    for (int k = 0; k < 3; ++k) {
-        if (d[k] > 1e-12) s = min(s, (1.0 - o[k]) / d[k]);
-        else if (d[k] < -1e-12) s = min(s, -o[k] / d[k]);
-    }
+#include "lib/box.glsl"
+// The ray parameter at which origin + s d leaves [0,1]^3 (origin inside); 0 for d = 0.
+float unitBoxExit(vec3 o, vec3 d) {
+    float s = boxExit(o, d, vec3(0.0), vec3(1.0));
     return s >= 1e30 ? 0.0 : max(s, 0.0);
 }
 #endif
@@ -331,7 +328,7 @@ void main() {
         return;
     }
     vec3 start = clamp(origin.xyz, 0.0, 1.0);
-    vec3 dir = direction.xyz * boxExit(start, direction.xyz);
+    vec3 dir = direction.xyz * unitBoxExit(start, direction.xyz);
     rayViewVector = -normalize(directionToWorld * direction.xyz);
     float lengthVoxels = length(dir * volumeDims);
     if (!(lengthVoxels > 1e-6)) {  // leaves the volume where it starts

@@ -7,7 +7,6 @@
 #include <fstream>
 #include <functional>
 #include <regex>
-#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -79,14 +78,12 @@ struct Preprocessor {
     const std::vector<fs::path>& searchPaths;
     std::vector<fs::path> files;  // index: source-string number
     std::vector<fs::path> stack;  // files being expanded, for cycle detection
-    std::set<fs::path> included;  // include-once
     std::string out;
 
     void expand(const fs::path& file, int number) {
         std::string text;
         if (!readFile(file, text)) throw ShaderError("cannot read shader file " + file.string());
         stack.push_back(file);
-        included.insert(file);
         std::istringstream in(text);
         std::string line, word, rest;
         for (int lineNo = 1; std::getline(in, line); ++lineNo) {
@@ -138,14 +135,17 @@ struct Preprocessor {
             for (const fs::path& p : stack) chain += p.string() + " -> ";
             throw ShaderError(where + "include cycle: " + chain + found.string());
         }
-        if (included.count(found)) {
-            out += '\n';
-            return;
-        }
-        const int number = static_cast<int>(files.size());
-        files.push_back(found);
+        // Include-once by a guard macro, not by leaving the text out: an include may sit in
+        // an #if block that is false, and a later include of the same file must still see
+        // its text. The same file keeps its source-string number.
+        auto known = std::find(files.begin(), files.end(), found);
+        const int number = static_cast<int>(known - files.begin());
+        if (known == files.end()) files.push_back(found);
+        const std::string guard = "LUCENT_INCLUDED_" + std::to_string(number);
+        out += "#ifndef " + guard + "\n#define " + guard + "\n";
         out += lineDirective(number, 1);
         expand(found, number);
+        out += "#endif\n";
         out += lineDirective(fromNumber, lineNo + 1);
     }
 };
@@ -204,7 +204,7 @@ fs::path ShaderManager::resolve(const std::string& file) const {
 
 ShaderManager::Source ShaderManager::preprocessSource(
     const fs::path& file, const std::map<std::string, std::string>& defines) const {
-    Preprocessor pp{searchPaths_, {}, {}, {}, {}};
+    Preprocessor pp{searchPaths_, {}, {}, {}};
     pp.out = "#version 450 core\n";
     for (const auto& [name, value] : defines) {
         if (!isIdentifier(name))

@@ -4,6 +4,7 @@
 // the occupancy to unit 15 when their `emptySpaceSkipping` is on (define SKIP_EMPTY;
 // OccupancyCache::bind).
 #pragma once
+#include "lib/box.glsl"
 
 layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 transparent
 uniform float brickSize;                           // voxels per brick edge
@@ -18,11 +19,5 @@ bool emptyBrick(vec3 p, out vec3 cell) {
 
 // The parameter s at which start + s dir leaves brick `cell` (texture space).
 float brickLeave(vec3 start, vec3 dir, vec3 cell) {
-    vec3 lo = cell * brickSize / volumeDims, hi = (cell + 1.0) * brickSize / volumeDims;
-    float leave = 1e30;
-    for (int k = 0; k < 3; ++k) {
-        if (dir[k] > 0.0) leave = min(leave, (hi[k] - start[k]) / dir[k]);
-        else if (dir[k] < 0.0) leave = min(leave, (lo[k] - start[k]) / dir[k]);
-    }
-    return leave;
+    return boxExit(start, dir, cell * brickSize / volumeDims, (cell + 1.0) * brickSize / volumeDims);
 }

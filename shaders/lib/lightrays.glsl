@@ -3,12 +3,10 @@
 // Depth s along the ray is the LightFrame depth (world units). Uniforms: lib/lightspace.glsl's
 // and worldToTexture, set by setLightRayUniforms (core/shadinguniforms.h).
 #pragma once
+#include "lib/box.glsl"
 #include "lib/lightspace.glsl"
 
 uniform mat4 worldToTexture;
-
-float slabNear(float o, float d) { return d > 0.0 ? -o / d : (d < 0.0 ? (1.0 - o) / d : -1e30); }
-float slabFar(float o, float d) { return d > 0.0 ? (1.0 - o) / d : (d < 0.0 ? -o / d : 1e30); }
 
 // The ray of map coordinate uv in texture space, q(s) = o + s d for the LightFrame depth s,
 // and the depths [s0, s1] inside [0,1]^3 (s0 >= 0). False when it misses the box. An axis
@@ -18,12 +16,9 @@ bool lightRayInVolume(vec2 uv, out vec3 o, out vec3 d, out float s0, out float s
     lightRay(uv, ow, dw);
     o = (worldToTexture * vec4(ow, 1.0)).xyz;
     d = (worldToTexture * vec4(dw, 0.0)).xyz;
-    s0 = 0.0;
-    s1 = 1e30;
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3; ++i)
         if (d[i] == 0.0 && (o[i] < 0.0 || o[i] > 1.0)) return false;
-        s0 = max(s0, slabNear(o[i], d[i]));
-        s1 = min(s1, slabFar(o[i], d[i]));
-    }
+    s0 = max(0.0, boxEntry(o, d, vec3(0.0), vec3(1.0)));
+    s1 = boxExit(o, d, vec3(0.0), vec3(1.0));
     return s1 > s0;
 }

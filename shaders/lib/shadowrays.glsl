@@ -3,6 +3,7 @@
 // Needs lib/sampling.glsl, the samplers `volume` and `transferFunction` and `volumeDims`.
 // Uniforms are set by setShadowRayUniforms (core/shadinguniforms.h).
 #pragma once
+#include "lib/box.glsl"
 
 uniform int shadowLightIsPoint;  // 1: shadowLight is a position, 0: a direction to the light
 uniform vec3 shadowLight;        // texture space
@@ -13,8 +14,6 @@ uniform float shadowBias;        // voxel lengths between the sample and the ray
 const int MAX_SHADOW_SAMPLES = 1 << 16;
 // Alpha rays stop once the light is dimmed below this (the rest changes it by less).
 const float SHADOW_MIN_TRANSMITTANCE = 1e-4;
-
-float axisExit(float o, float d) { return d > 0.0 ? (1.0 - o) / d : (d < 0.0 ? -o / d : 1e30); }
 
 // The start of p's shadow ray, its unit-voxel direction u (|u * volumeDims| = 1) and its
 // length in voxel lengths. False when the light is closer than the bias, or the start lies
@@ -31,8 +30,7 @@ bool shadowRay(vec3 p, out vec3 start, out vec3 u, out float lengthVoxels) {
     if (shadowBias >= toLight) return false;
     start = p + u * shadowBias;
     if (any(lessThan(start, vec3(0.0))) || any(greaterThan(start, vec3(1.0)))) return false;
-    float exitAt = min(axisExit(start.x, u.x), min(axisExit(start.y, u.y), axisExit(start.z, u.z)));
-    lengthVoxels = min(exitAt, toLight - shadowBias);
+    lengthVoxels = min(boxExit(start, u, vec3(0.0), vec3(1.0)), toLight - shadowBias);
     return lengthVoxels > 0.0;
 }
 

@@ -94,16 +94,26 @@ TEST_F(ShaderManagerTest, NestedIncludesResolveAndRender) {
 
 TEST_F(ShaderManagerTest, IncludeOnceAndSourceStringNumbers) {
     const std::string src = sm_.preprocess("nested.frag");
-    const std::string def = "float commonValue()";
-    const std::size_t first = src.find(def);
-    ASSERT_NE(first, std::string::npos);
-    EXPECT_EQ(src.find(def, first + 1), std::string::npos) << src;
     // a.glsl is string 1, sub/b.glsl 2, common.glsl 3; each return restores the parent. Lines
     // carry the string as number * 100000 + line (Mesa drops the string of semantic errors).
-    EXPECT_TRUE(contains(src, "#line 100001 1\n#line 200001 2\n#line 300001 3\n")) << src;
-    EXPECT_TRUE(contains(src, "#line 200002 2\nfloat fromB()")) << src;
-    // The second include of common.glsl leaves only a blank line.
-    EXPECT_TRUE(contains(src, "#line 5 0\n\nlayout(location = 0)")) << src;
+    // Every include is wrapped in a guard named after its string number.
+    EXPECT_TRUE(contains(src, "#ifndef LUCENT_INCLUDED_1\n#define LUCENT_INCLUDED_1\n#line 100001 1\n"
+                              "#ifndef LUCENT_INCLUDED_2\n#define LUCENT_INCLUDED_2\n#line 200001 2\n"
+                              "#ifndef LUCENT_INCLUDED_3\n#define LUCENT_INCLUDED_3\n#line 300001 3\n"))
+        << src;
+    EXPECT_TRUE(contains(src, "#endif\n#line 200002 2\nfloat fromB()")) << src;
+    // The second include of common.glsl keeps its number, and its guard makes it empty.
+    EXPECT_TRUE(contains(src, "#endif\n#line 5 0\n#ifndef LUCENT_INCLUDED_3\n#define LUCENT_INCLUDED_3\n"
+                              "#line 300001 3\n")) << src;
+    EXPECT_TRUE(contains(src, "#endif\n#line 6 0\nlayout(location = 0)")) << src;
+    // Include-once: one definition compiled, and it renders (NestedIncludesResolveAndRender).
+}
+
+// An include inside a block the preprocessor drops must not hide the file from a later
+// include: the guards are GLSL's own, evaluated with the block.
+TEST_F(ShaderManagerTest, AnIncludeInAFalseBlockDoesNotHideTheFileFromALaterOne) {
+    auto prog = sm_.program(frag("conditional.frag"));
+    EXPECT_EQ(render(*prog), glm::vec4(0.125f, 0.0f, 0.0f, 1.0f));
 }
 
 TEST_F(ShaderManagerTest, SearchPathOrderDecidesShadowedIncludes) {

@@ -1,2 +1,2 @@
-// No guard: include-once semantics keep the second #include from redefining this.
+// No guard of its own: include-once keeps the second #include from redefining this.
 float commonValue() { return 0.125; }
