@@ -67,12 +67,9 @@ int histogramBin(double s, int bins) {
     return std::min(int(s * bins), bins - 1);
 }
 
-std::vector<std::uint16_t> localHistogramsCpu(const Volume& volume, const LocalHistogramParams& p,
-                                              const std::function<void(double)>& progress, int threads) {
-    const glm::ivec3 dims = volume.dims();
-    const glm::ivec3 g = localHistogramGrid(dims, p.resolution);
-    const int bins = p.bins();
-    std::vector<std::uint8_t> voxelBin(volume.voxelCount());
+CellHistograms::CellHistograms(const Volume& volume, const LocalHistogramParams& p)
+    : dims(volume.dims()), grid(localHistogramGrid(volume.dims(), p.resolution)), bins(p.bins()),
+      voxelBin(volume.voxelCount()), offsets(neighbourhood(p.radius, volume.spacing())) {
     for (int k = 0; k < dims.z; ++k)
         for (int j = 0; j < dims.y; ++j)
             for (int i = 0; i < dims.x; ++i) {
@@ -81,40 +78,41 @@ std::vector<std::uint16_t> localHistogramsCpu(const Volume& volume, const LocalH
                 voxelBin[std::size_t(i) + std::size_t(dims.x) * (j + std::size_t(dims.y) * k)] =
                     std::uint8_t(histogramBin(volumeValueToTF(volume, v), bins));
             }
-    const auto offsets = neighbourhood(p.radius, volume.spacing());
-    std::vector<std::uint16_t> out(std::size_t(g.x) * g.y * g.z * bins);
-    auto slab = [&](int z0, int z1) {
-        std::vector<float> h(static_cast<std::size_t>(bins));
-        for (int k = z0; k < z1; ++k)
-            for (int j = 0; j < g.y; ++j)
-                for (int i = 0; i < g.x; ++i) {
-                    glm::ivec3 x = cellCentreVoxel({i, j, k}, g, dims);
-                    std::fill(h.begin(), h.end(), 0.0f);
-                    float total = 0.0f;
-                    for (const auto& o : offsets) {
-                        glm::ivec3 y = x + o.offset;
-                        if (y.x < 0 || y.y < 0 || y.z < 0 || y.x >= dims.x || y.y >= dims.y || y.z >= dims.z)
-                            continue;
-                        h[voxelBin[std::size_t(y.x) + std::size_t(dims.x) * (y.y + std::size_t(dims.y) * y.z)]] +=
-                            o.weight;
-                        total += o.weight;
-                    }
-                    std::uint16_t* dst = out.data() + (std::size_t(i) + std::size_t(g.x) * (j + std::size_t(g.y) * k)) * bins;
-                    for (int b = 0; b < bins; ++b)
-                        dst[b] = std::uint16_t(std::lround(std::clamp(h[b] / total, 0.0f, 1.0f) * 65535.0f));
-                }
-    };
-    int n = threads > 0 ? threads : defaultReferenceThreads();
-    // About 16 batches of slices, each split over the threads, so progress comes from here.
-    const int batch = std::max(1, (g.z + 15) / 16);
-    for (int z = 0; z < g.z; z += batch) {
-        int z1 = std::min(g.z, z + batch);
-        int m = std::clamp(n, 1, z1 - z);
+}
+
+void CellHistograms::forSlabs(const std::function<void(int, int)>& slab, int threads,
+                              const std::function<void(double)>& progress) const {
+    const int n = threads > 0 ? threads : defaultReferenceThreads();
+    const int batch = std::max(1, (grid.z + 15) / 16);
+    for (int z = 0; z < grid.z; z += batch) {
+        const int z1 = std::min(grid.z, z + batch);
+        const int m = std::clamp(n, 1, z1 - z);
         std::vector<std::thread> pool;
         for (int t = 0; t < m; ++t) pool.emplace_back(slab, z + (z1 - z) * t / m, z + (z1 - z) * (t + 1) / m);
         for (auto& t : pool) t.join();
-        if (progress) progress(double(z1) / g.z);
+        if (progress) progress(double(z1) / grid.z);
     }
+}
+
+std::vector<std::uint16_t> localHistogramsCpu(const Volume& volume, const LocalHistogramParams& p,
+                                              const std::function<void(double)>& progress, int threads) {
+    const CellHistograms cells(volume, p);
+    const glm::ivec3 g = cells.grid;
+    const int bins = cells.bins;
+    std::vector<std::uint16_t> out(std::size_t(g.x) * g.y * g.z * bins);
+    cells.forSlabs(
+        [&](int z0, int z1) {
+            std::vector<float> h(static_cast<std::size_t>(bins));
+            for (int k = z0; k < z1; ++k)
+                for (int j = 0; j < g.y; ++j)
+                    for (int i = 0; i < g.x; ++i) {
+                        const float total = cells.accumulate(i, j, k, h.data());
+                        std::uint16_t* dst = out.data() + cells.cellIndex(i, j, k) * bins;
+                        for (int b = 0; b < bins; ++b)
+                            dst[b] = std::uint16_t(std::lround(std::clamp(h[b] / total, 0.0f, 1.0f) * 65535.0f));
+                    }
+        },
+        threads, progress);
     return out;
 }
 

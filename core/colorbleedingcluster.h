@@ -3,6 +3,7 @@
 // neighbourhood, the binning, the deduplication and k-means clustering of histograms, and
 // the on-disk cache. The GPU computes the histograms and the nearest-centre assignments
 // (processors/localhistograms.cpp); everything here is deterministic.
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -49,6 +50,41 @@ std::vector<NeighbourOffset> neighbourhood(float radius, glm::vec3 spacing);
 /// Bin of a transfer-function coordinate s: floor(clamp(s, 0, 1) * bins), at most bins - 1;
 /// a non-finite s counts as 0 (the texture upload replaces NaN voxels by 0 as well).
 int histogramBin(double s, int bins);
+
+/// What both CPU histogram passes share (localHistogramsCpu in float, like the shader; the
+/// reference's referenceLocalHistograms in double): each voxel's bin once, the neighbourhood,
+/// and the weighted histogram of one cell.
+struct CellHistograms {
+    CellHistograms(const Volume& volume, const LocalHistogramParams& params);
+    glm::ivec3 dims;   // the volume's
+    glm::ivec3 grid;   // localHistogramGrid
+    int bins;
+    std::vector<std::uint8_t> voxelBin;     // histogramBin of every voxel (x fastest)
+    std::vector<NeighbourOffset> offsets;   // neighbourhood(radius, spacing)
+
+    std::size_t cellIndex(int i, int j, int k) const {
+        return std::size_t(i) + std::size_t(grid.x) * (std::size_t(j) + std::size_t(grid.y) * std::size_t(k));
+    }
+    /// Writes cell (i, j, k)'s weighted bin counts into h[0 .. bins) and returns their total
+    /// weight, at least 1: the centre voxel is always inside.
+    template <class Real> Real accumulate(int i, int j, int k, Real* h) const {
+        const glm::ivec3 x = cellCentreVoxel({i, j, k}, grid, dims);
+        std::fill(h, h + bins, Real(0));
+        Real total = 0;
+        for (const auto& o : offsets) {
+            const glm::ivec3 y = x + o.offset;
+            if (y.x < 0 || y.y < 0 || y.z < 0 || y.x >= dims.x || y.y >= dims.y || y.z >= dims.z) continue;
+            h[voxelBin[std::size_t(y.x) + std::size_t(dims.x) * (std::size_t(y.y) + std::size_t(dims.y) * std::size_t(y.z))]] +=
+                Real(o.weight);
+            total += Real(o.weight);
+        }
+        return total;
+    }
+    /// Runs slab(z0, z1) over the cell slices on `threads` threads (0: all cores), in about 16
+    /// batches; `progress` hears the finished fraction after each, from the calling thread.
+    void forSlabs(const std::function<void(int, int)>& slab, int threads,
+                  const std::function<void(double)>& progress = {}) const;
+};
 
 /// The CPU path of the histogram pass (shaders/localhistograms.comp computes the same on the
 /// GPU): per cell, bins values round(LH_j * 65535), accumulated in float like the shader.

@@ -42,6 +42,13 @@ glm::dvec4 environmentOf(const BinnedTransferFunction& tf, const float* h, int b
     return environment(tf, h, bins);
 }
 
+std::vector<glm::dvec4> clusterEnvironments(const LocalHistogramData& lh, const TransferFunction& tf) {
+    const BinnedTransferFunction binned = binTransferFunction(tf, lh.bins);
+    std::vector<glm::dvec4> out(std::size_t(std::max(lh.clusters, 0)));
+    for (int c = 0; c < lh.clusters; ++c) out[std::size_t(c)] = environmentOf(binned, lh.histogram(c), lh.bins);
+    return out;
+}
+
 void bindColorBleeding(Program& program, const ColorBleedingData& data) {
     if (data.histograms && data.histograms->clusterIds) data.histograms->clusterIds->bind(6);
     if (data.environment) data.environment->bind(7);

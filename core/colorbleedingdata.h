@@ -56,6 +56,9 @@ BinnedTransferFunction binTransferFunction(const TransferFunction& tf, int bins)
 /// everywhere gives exactly (0, 0).
 glm::dvec4 environmentOf(const BinnedTransferFunction& tf, const double* histogram, int bins);
 glm::dvec4 environmentOf(const BinnedTransferFunction& tf, const float* histogram, int bins);
+/// environmentOf every cluster's representative histogram, for transfer function tf.
+std::vector<glm::dvec4> clusterEnvironments(const LocalHistogramData& histograms,
+                                            const TransferFunction& tf);
 
 /// Per cluster E_env and O_env for the current transfer function.
 struct ColorBleedingData {

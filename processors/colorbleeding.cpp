@@ -26,17 +26,13 @@ void ColorBleeding::process(ProcessContext& ctx) {
     if (!lh || lh->clusters < 1 || lh->bins < 2 ||
         lh->representatives.size() != std::size_t(lh->clusters) * lh->bins)
         throw Error("histograms: the LocalHistograms data is empty or inconsistent");
-    BinnedTransferFunction binned = binTransferFunction(*tfData, lh->bins);
     auto out = std::make_shared<ColorBleedingData>();
     out->histograms = lh;
     out->strength = strength.get();
     out->trilinear = filter.get() == "trilinear";
-    out->perCluster.resize(std::size_t(lh->clusters));
-    for (int c = 0; c < lh->clusters; ++c) {
-        glm::dvec4 e = environmentOf(binned, lh->histogram(c), lh->bins);
-        // Both are convex combinations of values in [0,1]; clamp against rounding only.
-        out->perCluster[c] = glm::clamp(glm::vec4(e), glm::vec4(0.0f), glm::vec4(1.0f));
-    }
+    // Both are convex combinations of values in [0,1]; clamp against rounding only.
+    for (const glm::dvec4& e : clusterEnvironments(*lh, *tfData))
+        out->perCluster.push_back(glm::clamp(glm::vec4(e), glm::vec4(0.0f), glm::vec4(1.0f)));
     // Cluster id = x + width * y: rows of at most 1024 texels.
     out->width = std::min(lh->clusters, 1024);
     int height = (lh->clusters + out->width - 1) / out->width;
