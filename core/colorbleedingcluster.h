@@ -104,7 +104,9 @@ struct UniqueHistograms {
 UniqueHistograms deduplicateHistograms(const std::uint16_t* quantized, std::size_t cells, int bins);
 
 /// For each of n points (bins floats) the index of the nearest of k centres (squared
-/// Euclidean distance, ties to the lower index).
+/// Euclidean distance, ties to the lower index). kmeansHistograms passes the same points,
+/// unchanged, on every call, so an implementation may keep them (the GPU one uploads them
+/// once).
 using AssignNearest = std::function<void(const float* points, std::size_t n, const float* centres,
                                          int k, int bins, std::uint32_t* out)>;
 void assignNearestCpu(const float* points, std::size_t n, const float* centres, int k, int bins,

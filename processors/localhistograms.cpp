@@ -49,20 +49,31 @@ LocalHistogramParams LocalHistograms::params() const {
 
 namespace {
 
-/// The k-means assignment step on the GPU (shaders/localhistograms_assign.comp).
+/// The k-means assignment step on the GPU (shaders/localhistograms_assign.comp). The points
+/// stay the same across Lloyd iterations (AssignNearest): they are uploaded once, only the
+/// centres each time.
 AssignNearest gpuAssign(ShaderManager& shaders, int bins) {
-    return [&shaders, bins](const float* points, std::size_t n, const float* centres, int k, int b,
-                            std::uint32_t* out) {
+    struct Uploaded {
+        const float* points = nullptr;
+        std::size_t n = 0;
+        Buffer buffer{GL_SHADER_STORAGE_BUFFER};
+    };
+    auto uploaded = std::make_shared<Uploaded>();
+    return [&shaders, bins, uploaded](const float* points, std::size_t n, const float* centres, int k,
+                                      int b, std::uint32_t* out) {
         if (b != bins) throw Error("localhistograms: internal error, bin count changed");
         if (n == 0) return;
         auto program = shaders.program(
             {"", "", "localhistograms_assign.comp", {{"HISTOGRAM_BINS", std::to_string(bins)}}});
-        Buffer pointBuffer(GL_SHADER_STORAGE_BUFFER), centreBuffer(GL_SHADER_STORAGE_BUFFER),
-            outBuffer(GL_SHADER_STORAGE_BUFFER);
-        pointBuffer.setData(n * bins * sizeof(float), points);
+        if (uploaded->points != points || uploaded->n != n) {
+            uploaded->buffer.setData(n * bins * sizeof(float), points);
+            uploaded->points = points;
+            uploaded->n = n;
+        }
+        Buffer centreBuffer(GL_SHADER_STORAGE_BUFFER), outBuffer(GL_SHADER_STORAGE_BUFFER);
         centreBuffer.setData(std::size_t(k) * bins * sizeof(float), centres);
         outBuffer.setData(n * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
-        pointBuffer.bindBase(0);
+        uploaded->buffer.bindBase(0);
         centreBuffer.bindBase(1);
         outBuffer.bindBase(2);
         program->setUniform("pointCount", unsigned(n));
