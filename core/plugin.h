@@ -10,8 +10,10 @@
 #include "core/registry.h"
 
 /// Bumped whenever a change to the installed headers (core, processors) breaks binary
-/// compatibility with plugins: 3 when the Raycaster gained its `lighting` property.
-#define LUCENT_PLUGIN_ABI_VERSION 3u
+/// compatibility with plugins: 3 when the Raycaster gained its `lighting` property; 4 when
+/// GradientPrecompute kept its last result and ReferenceScene gathered its Blinn-Phong
+/// fields into `phong`.
+#define LUCENT_PLUGIN_ABI_VERSION 4u
 
 #define LUCENT_STRINGIFY2(x) #x
 #define LUCENT_STRINGIFY(x) LUCENT_STRINGIFY2(x)

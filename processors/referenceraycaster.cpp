@@ -53,14 +53,14 @@ void ReferenceRaycaster::process(ProcessContext& ctx) {
     scene.samplingRate = referenceRate.get();
     scene.background = glm::dvec4(background.get());
     scene.shading = shading.get() == "phong" ? ReferenceShadingMode::Phong : ReferenceShadingMode::None;
-    scene.ambient = ambient.get();
-    scene.diffuse = diffuse.get();
-    scene.specular = specular.get();
-    scene.ka = ka.get();
-    scene.kd = kd.get();
-    scene.ks = ks.get();
-    scene.shininess = shininess.get();
-    scene.light = light.get();
+    scene.phong.ambient = ambient.get();
+    scene.phong.diffuse = diffuse.get();
+    scene.phong.specular = specular.get();
+    scene.phong.ka = ka.get();
+    scene.phong.kd = kd.get();
+    scene.phong.ks = ks.get();
+    scene.phong.shininess = shininess.get();
+    scene.phong.light = light.get();
     scene.gradientSource = gradientSource.get() == "alpha" ? ReferenceGradientSource::Alpha
                                                            : ReferenceGradientSource::Data;
     scene.gradientMode = referenceGradient.get() == "central" ? ReferenceGradientMode::Central

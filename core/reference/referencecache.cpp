@@ -89,12 +89,12 @@ std::string referenceCacheKey(const ReferenceScene& s) {
     line("background", formatDVec(s.background));
     line("shading", s.shading == ReferenceShadingMode::Phong ? "phong" : "none");
     if (s.shading == ReferenceShadingMode::Phong) {
-        line("terms", std::string(s.ambient ? "a" : "-") + (s.diffuse ? "d" : "-") + (s.specular ? "s" : "-"));
-        line("ka", formatDouble(s.ka));
-        line("kd", formatDouble(s.kd));
-        line("ks", formatDouble(s.ks));
-        line("shininess", formatDouble(s.shininess));
-        line("light", lightToString(s.light));
+        line("terms", std::string(s.phong.ambient ? "a" : "-") + (s.phong.diffuse ? "d" : "-") + (s.phong.specular ? "s" : "-"));
+        line("ka", formatDouble(s.phong.ka));
+        line("kd", formatDouble(s.phong.kd));
+        line("ks", formatDouble(s.phong.ks));
+        line("shininess", formatDouble(s.phong.shininess));
+        line("light", lightToString(s.phong.light));
         line("gradientSource", s.gradientSource == ReferenceGradientSource::Alpha ? "alpha" : "data");
         line("gradientMode", s.gradientMode == ReferenceGradientMode::Central ? "central" : "analytic");
         if (s.shadows.mode != ReferenceShadowMode::None) {

@@ -39,10 +39,10 @@ struct PreparedScene {
 
     explicit PreparedScene(const ReferenceScene& s)
         : scene(s), view(makeReferenceView(s.camera, s.volume, s.size)), field(s.volume),
-          phong{s.ambient, s.diffuse, s.specular, s.ka, s.kd, s.ks, s.shininess, s.light},
+          phong(s.phong),
           shaded(s.shading == ReferenceShadingMode::Phong),
-          shadowed(shaded && s.shadows.mode != ReferenceShadowMode::None && (s.diffuse || s.specular)),
-          shadowLight(referenceShadowLight(s.light, view.textureToWorld)),
+          shadowed(shaded && s.shadows.mode != ReferenceShadowMode::None && (s.phong.diffuse || s.phong.specular)),
+          shadowLight(referenceShadowLight(s.phong.light, view.textureToWorld)),
           worldToTextureDir(glm::inverse(glm::dmat3(view.textureToWorld))) {}
 };
 
@@ -229,10 +229,10 @@ void validateReferenceScene(const ReferenceScene& s) {
     if (!std::isfinite(s.samplingRate) || !(s.samplingRate > 0.0))
         throw ValueError("reference: sampling rate must be positive and finite, got " +
                          formatDouble(s.samplingRate));
-    if (!std::isfinite(s.shininess) || s.shininess < 0.0)
+    if (!std::isfinite(s.phong.shininess) || s.phong.shininess < 0.0)
         throw ValueError("reference: shininess must be >= 0 and finite, got " +
-                         formatDouble(s.shininess));
-    if (!std::isfinite(s.ka) || !std::isfinite(s.kd) || !std::isfinite(s.ks))
+                         formatDouble(s.phong.shininess));
+    if (!std::isfinite(s.phong.ka) || !std::isfinite(s.phong.kd) || !std::isfinite(s.phong.ks))
         throw ValueError("reference: ka, kd and ks must be finite");
     if (!finite(s.background)) throw ValueError("reference: the background must be finite");
     if (!std::isfinite(s.shadows.rate) || !(s.shadows.rate > 0.0))

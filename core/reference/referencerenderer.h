@@ -39,14 +39,8 @@ struct ReferenceScene {
     /// Straight (not premultiplied) RGBA.
     glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
     ReferenceShadingMode shading = ReferenceShadingMode::None;
-    bool ambient = true;
-    bool diffuse = true;
-    bool specular = true;
-    double ka = 1.0;
-    double kd = 1.0;
-    double ks = 1.0;
-    double shininess = 20.0;
-    Light light{};
+    /// The Blinn-Phong terms, material and light (with shading Phong).
+    ReferencePhong phong{};
     ReferenceGradientSource gradientSource = ReferenceGradientSource::Data;
     ReferenceGradientMode gradientMode = ReferenceGradientMode::Analytic;
     /// Exact shadows (referenceshadows.h), with Phong shading only. With shadows a ray also

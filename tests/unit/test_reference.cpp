@@ -167,14 +167,14 @@ TEST(ReferenceRenderer, ZeroGradientGetsAmbientOnly) {
     auto vol = constantVolume(16, 128);
     ReferenceScene s{.volume = *vol, .tf = kFog, .camera = orthoCamera(), .size = {33, 33}};
     s.shading = ReferenceShadingMode::Phong;
-    s.ka = 0.5;
-    s.light.ambient = glm::vec3(0.25f);
+    s.phong.ka = 0.5;
+    s.phong.light.ambient = glm::vec3(0.25f);
     s.samplingRate = 4.0;
     glm::dvec4 c = renderReferencePixel(s, 16, 16);
     double medium = 1.0 - std::pow(1.0 - double(0.1f), 16.0);
     EXPECT_NEAR(c.r, 0.5 * 0.25 * medium, 1e-12);
     EXPECT_NEAR(c.a, 1.0, 0.0);
-    s.ambient = false;
+    s.phong.ambient = false;
     EXPECT_EQ(renderReferencePixel(s, 16, 16).r, 0.0);
     expectAllFinite(renderReference(s));
 }
@@ -186,7 +186,7 @@ TEST(ReferenceRenderer, ExtremeShininessStaysFinite) {
         ReferenceScene s{.volume = *vol, .tf = tf, .size = {16, 16}};
         s.camera = cameraFromString("eye=0 0 3;center=0 0 0;up=0 1 0;fovy=40");
         s.shading = ReferenceShadingMode::Phong;
-        s.shininess = shininess;
+        s.phong.shininess = shininess;
         s.samplingRate = 4.0;
         expectAllFinite(renderReference(s));
     }
@@ -200,7 +200,7 @@ TEST(ReferenceRenderer, ExtremeShininessStaysFinite) {
     glm::dvec3 c = referenceBlinnPhong(m, glm::dvec3(1.0), &n, glm::dvec3(0.0), glm::dvec3(0.0, 0.0, 1.0));
     EXPECT_EQ(c, glm::dvec3(double(0.5f)));
     ReferenceScene bad{.volume = *vol, .tf = tf, .size = {4, 4}};
-    bad.shininess = -1.0;
+    bad.phong.shininess = -1.0;
     EXPECT_THROW(renderReference(bad), ValueError);
 }
 
@@ -297,15 +297,15 @@ TEST(ReferenceShading, OpaqueSlabLitHeadOnMatchesTheClosedForm) {
     for (auto type : {Light::Type::Point, Light::Type::Directional}) {
         ReferenceScene s{.volume = *vol, .tf = tf, .camera = orthoCamera(), .size = {33, 33}};
         s.shading = ReferenceShadingMode::Phong;
-        s.ka = 0.5;
-        s.kd = 0.7;
-        s.ks = 0.9;
-        s.shininess = 20.0;
+        s.phong.ka = 0.5;
+        s.phong.kd = 0.7;
+        s.phong.ks = 0.9;
+        s.phong.shininess = 20.0;
         s.samplingRate = 4.0;
-        s.light.type = type;
-        s.light.position = type == Light::Type::Point ? glm::vec3(0.0f, 0.0f, 3.0f) : glm::vec3(0.0f, 0.0f, 2.0f);
-        s.light.attenuation = {1.0f, 0.5f, 0.25f};
-        glm::dvec3 ia(s.light.ambient), id(s.light.diffuse), is(s.light.specular);
+        s.phong.light.type = type;
+        s.phong.light.position = type == Light::Type::Point ? glm::vec3(0.0f, 0.0f, 3.0f) : glm::vec3(0.0f, 0.0f, 2.0f);
+        s.phong.light.attenuation = {1.0f, 0.5f, 0.25f};
+        glm::dvec3 ia(s.phong.light.ambient), id(s.phong.light.diffuse), is(s.phong.light.specular);
         double n = 8.0 * 4.0;
         double d = 3.0 - (1.0 - 1.0 / n);
         double att = type == Light::Type::Point ? 1.0 / (1.0 + 0.5 * d + 0.25 * d * d) : 1.0;
@@ -314,10 +314,10 @@ TEST(ReferenceShading, OpaqueSlabLitHeadOnMatchesTheClosedForm) {
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1e-12) << k;
         EXPECT_EQ(got.a, 1.0);
         // Each term switches off on its own.
-        s.specular = false;
+        s.phong.specular = false;
         glm::dvec3 noSpec = 0.5 * c * ia + att * (0.7 * c * id);
         EXPECT_NEAR(renderReferencePixel(s, 16, 16).g, noSpec.g, 1e-12);
-        s.diffuse = false;
+        s.phong.diffuse = false;
         EXPECT_NEAR(renderReferencePixel(s, 16, 16).g, 0.5 * c.g * ia.g, 1e-12);
     }
 }
@@ -398,11 +398,11 @@ TEST(ReferenceCache, HitReturnsIdenticalPixelsAndCorruptFilesAreIgnored) {
     s.samplingRate = 5.0;
     EXPECT_NE(referenceCacheKey(s), key);
     s.samplingRate = 4.0;
-    s.light.position.x += 1.0f;
+    s.phong.light.position.x += 1.0f;
     EXPECT_EQ(referenceCacheKey(s), key);  // unshaded: the light does not matter
     s.shading = ReferenceShadingMode::Phong;
     std::string shadedKey = referenceCacheKey(s);
-    s.light.position.x -= 1.0f;
+    s.phong.light.position.x -= 1.0f;
     EXPECT_NE(referenceCacheKey(s), shadedKey);
     s.shading = ReferenceShadingMode::None;
     vol->as<std::uint8_t>()[100] ^= 1;
