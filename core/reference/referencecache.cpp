@@ -179,6 +179,20 @@ ReferenceResult renderReferenceCached(const ReferenceScene& scene, const Referen
         if (progress) progress(1.0);
         return result;
     }
+    // Before the one cache root, references lay in $LUCENT_CACHE_DIR itself: one found there
+    // moves into its folder (a failed move only leaves it where it was).
+    if (auto root = environmentValue("LUCENT_CACHE_DIR"); !root.empty()) {
+        const std::filesystem::path legacy = std::filesystem::path(root) / result.cacheFile.filename();
+        if (legacy != result.cacheFile && readReferenceCacheFile(legacy, key, scene.size, result.image)) {
+            std::error_code ec;
+            std::filesystem::create_directories(dir, ec);
+            if (!ec) std::filesystem::rename(legacy, result.cacheFile, ec);
+            if (ec) result.cacheFile = legacy;
+            result.cacheHit = true;
+            if (progress) progress(1.0);
+            return result;
+        }
+    }
     result.image = renderReference(scene, progress);
     try {
         std::error_code ec;

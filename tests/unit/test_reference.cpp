@@ -432,6 +432,17 @@ TEST(ReferenceCache, HitReturnsIdenticalPixelsAndCorruptFilesAreIgnored) {
     });
     corrupt([](std::string& b) { b.clear(); });                              // empty
 
+    // A reference cached where the cache used to be, at the top of LUCENT_CACHE_DIR, is found
+    // and moved into reference/.
+    const fs::path legacy = first.cacheFile.parent_path().parent_path() / first.cacheFile.filename();
+    fs::rename(first.cacheFile, legacy);
+    ReferenceResult moved = renderReferenceCached(s);
+    EXPECT_TRUE(moved.cacheHit);
+    EXPECT_EQ(moved.cacheFile, first.cacheFile);
+    EXPECT_EQ(moved.image.pixels, first.image.pixels);
+    EXPECT_TRUE(fs::exists(first.cacheFile));
+    EXPECT_FALSE(fs::exists(legacy));
+
     ::setenv("LUCENT_NO_REFERENCE_CACHE", "1", 1);
     ReferenceResult off = renderReferenceCached(s);
     ::unsetenv("LUCENT_NO_REFERENCE_CACHE");
