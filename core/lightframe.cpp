@@ -71,6 +71,19 @@ LightFrame makeLightFrame(const Light& light, const glm::dmat4& t) {
     return f;
 }
 
+glm::dmat4 LightFrame::orthographicProjection() const {
+    // Rows: u = right.(x - o) / 2e + 0.5, v = up.(x - o) / 2e + 0.5, depth = forward.(x - o).
+    const glm::dvec3 ru = right / (2.0 * extent), uu = up / (2.0 * extent);
+    glm::dmat4 m(0.0);  // column-major: m[column][row]
+    for (int c = 0; c < 3; ++c) {
+        m[c][0] = ru[c];
+        m[c][1] = uu[c];
+        m[c][2] = forward[c];
+    }
+    m[3] = glm::dvec4(0.5 - glm::dot(origin, ru), 0.5 - glm::dot(origin, uu), -glm::dot(origin, forward), 1.0);
+    return m;
+}
+
 bool LightFrame::project(const glm::dvec3& x, glm::dvec3& uvd) const {
     glm::dvec3 d = x - origin;
     switch (projection) {

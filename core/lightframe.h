@@ -38,6 +38,10 @@ struct LightFrame {
     bool project(const glm::dvec3& x, glm::dvec3& uvDepth) const;
     /// The ray of map coordinate uv: origin o and unit direction d.
     void ray(const glm::dvec2& uv, glm::dvec3& o, glm::dvec3& d) const;
+    /// Orthographic frames only: the affine map of world points to (u, v, depth), the
+    /// projection of `project` as one matrix (its last row is (0, 0, 0, 1)). Along a ray the
+    /// coordinates then step by a constant, which the Raycaster uses (LIGHT_AFFINE).
+    glm::dmat4 orthographicProjection() const;
 };
 
 /// The frame of `light` around the box textureToWorld([0,1]^3): centre c = T(0.5, 0.5, 0.5),

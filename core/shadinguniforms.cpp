@@ -104,6 +104,17 @@ void setLightFrameUniforms(Program& program, const LightFrame& f) {
     program.setUniform("lightExtent", float(f.extent));
 }
 
+bool lightMapIsAffine(const LightFrame& frame, const Light& light) {
+    return frame.projection == LightFrame::Projection::Orthographic &&
+           light.type == Light::Type::Directional;
+}
+
+void setAffineLightMapUniforms(Program& program, const LightFrame& frame,
+                               const glm::mat4& textureToWorld) {
+    program.setUniform("textureToLightMap",
+                       glm::mat4(frame.orthographicProjection() * glm::dmat4(textureToWorld)));
+}
+
 void setLightRayUniforms(Program& program, const LightFrame& frame,
                          const glm::mat4& textureToWorld) {
     setLightFrameUniforms(program, frame);

@@ -62,6 +62,12 @@ void setShadowRayUniforms(Program& program, const Light& light, const glm::mat4&
                           const ShadowRaySettings& settings);
 /// The uniforms of lib/lightspace.glsl.
 void setLightFrameUniforms(Program& program, const LightFrame& frame);
+/// Whether a light map's lookups can step along the ray (LIGHT_AFFINE in lib/shadows.glsl):
+/// a directional light, whose map frame is orthographic.
+bool lightMapIsAffine(const LightFrame& frame, const Light& light);
+/// LIGHT_AFFINE's textureToLightMap: texture position to the map's (u, v, depth).
+void setAffineLightMapUniforms(Program& program, const LightFrame& frame,
+                               const glm::mat4& textureToWorld);
 /// The uniforms of lib/lightrays.glsl: the light frame and worldToTexture.
 void setLightRayUniforms(Program& program, const LightFrame& frame,
                          const glm::mat4& textureToWorld);

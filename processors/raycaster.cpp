@@ -130,10 +130,19 @@ Raycaster::Inputs Raycaster::gatherInputs() const {
     return in;
 }
 
+const LightFrame* Raycaster::lightMapFrame(const Inputs& in) {
+    if (in.shadowMap) return &in.shadowMap->frame;
+    if (in.deepShadowMap) return &in.deepShadowMap->frame;
+    return nullptr;
+}
+
 std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const {
     auto defines = shaderDefines();
     // The deep shadow map's lookup filter comes with its data, not with a property of ours.
     if (in.deepShadowMap) defines["DEEP_SHADOW_BILINEAR"] = in.deepShadowMap->bilinear ? "1" : "0";
+    // A directional light's map coordinates step along the ray instead of being projected.
+    if (const LightFrame* f = lightMapFrame(in); f && lightMapIsAffine(*f, light.get()))
+        defines["LIGHT_AFFINE"] = "1";
     if (in.colorBleeding) defines["COLOR_BLEEDING_TRILINEAR"] = in.colorBleeding->trilinear ? "1" : "0";
     // So does the precomputed gradients' encoding.
     if (in.gradients && in.gradients->packed) {
@@ -171,6 +180,8 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
     if (shadows.get() != "none")
         setShadowRayUniforms(program, light.get(), frame.textureToWorld,
                              {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});
+    if (const LightFrame* f = lightMapFrame(in); f && lightMapIsAffine(*f, light.get()))
+        setAffineLightMapUniforms(program, *f, frame.textureToWorld);
     if (in.shadowMap) {
         setLightFrameUniforms(program, in.shadowMap->frame);
         program.setUniform("shadowFilterRadius", in.shadowMap->filterRadius);

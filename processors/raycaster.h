@@ -110,6 +110,8 @@ protected:
     Inputs gatherInputs() const;
     /// shaderDefines() plus what comes with the data (the deep shadow map's filter).
     std::map<std::string, std::string> definesFor(const Inputs& in) const;
+    /// The frame of the light map the inputs hold (shadow map or deep shadow map), if any.
+    static const LightFrame* lightMapFrame(const Inputs& in);
     /// Sets every uniform the properties and the data give, for the image size in.size.
     void setUniforms(Program& program, const Inputs& in) const;
     /// Binds the entry and exit points to units 0 and 1 and the volume, transfer function,

@@ -216,13 +216,17 @@ vec3 gradientAt(vec3 p, float intensity) {
 #endif
 
 #if SHADING
-// c: the classified color of the sample at texture position p, world position x; g: its
-// gradient in voxel units.
-vec3 shade(vec3 c, vec3 p, vec3 x, vec3 g) {
+// c: the classified color of the sample at texture position p = start + dir s, world position
+// x; g: its gradient in voxel units.
+vec3 shade(vec3 c, vec3 p, float s, vec3 x, vec3 g) {
 #if SHADOW_MODE != SHADOW_NONE
     // Shadowed samples keep their ambient term: skip the visibility where no light arrives
     // anyway (zero gradient, ambient only).
+#if LIGHT_MAP_AFFINE
+    float visibility = length(g) < ZERO_GRADIENT ? 1.0 : lightVisibilityAlong(p, s);
+#else
     float visibility = length(g) < ZERO_GRADIENT ? 1.0 : lightVisibility(p);
+#endif
 #else
     float visibility = 1.0;
 #endif
@@ -382,6 +386,9 @@ void main() {
     // World positions along the ray (textureToWorld is affine): one multiply-add a sample.
     vec3 worldStart = (textureToWorld * vec4(start, 1.0)).xyz;
     vec3 worldDir = mat3(textureToWorld) * dir;
+#if LIGHT_MAP_AFFINE
+    beginLightRay(start, dir);
+#endif
 #endif
     int skipped = 0;  // samples jumped over (SKIP_EMPTY)
 #if RAY_SPAWN
@@ -453,7 +460,7 @@ void main() {
 #else
             vec3 g = gradientAt(p, intensity);
 #endif
-            c.rgb = shade(c.rgb, p, worldStart + worldDir * s, g);
+            c.rgb = shade(c.rgb, p, s, worldStart + worldDir * s, g);
 #endif
             compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
             if (acc.a >= ertThreshold) {

@@ -30,9 +30,8 @@
 layout(binding = 5) uniform sampler2D shadowMapDepth;
 uniform int shadowFilterRadius;  // percentage-closer filter over (2r + 1)^2 texels
 
-float shadowMapVisibility(vec3 start) {
-    vec3 uvd;
-    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+// Percentage-closer filtering of the map at (u, v, depth) uvd, inside the map.
+float shadowMapLookup(vec3 uvd) {
     ivec2 size = textureSize(shadowMapDepth, 0);
     ivec2 c = clamp(ivec2(floor(uvd.xy * vec2(size))), ivec2(0), size - 1);
     int r = shadowFilterRadius;
@@ -44,6 +43,12 @@ float shadowMapVisibility(vec3 start) {
         }
     float k = float(2 * r + 1);
     return lit / (k * k);
+}
+
+float shadowMapVisibility(vec3 start) {
+    vec3 uvd;
+    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+    return shadowMapLookup(uvd);
 }
 #endif
 
@@ -81,11 +86,9 @@ float deepShadowTexel(ivec2 t, float d) {
     return span > 0.0 ? mix(a.y, b.y, clamp((d - a.x) / span, 0.0, 1.0)) : b.y;
 }
 
-// Bilinear between the four texels around the sample (each evaluated at the sample's depth),
-// or the nearest texel.
-float deepShadowVisibility(vec3 start) {
-    vec3 uvd;
-    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+// Bilinear between the four texels around (u, v) (each evaluated at the depth), or the
+// nearest texel; uvd inside the map.
+float deepShadowLookup(vec3 uvd) {
     ivec2 size = textureSize(deepShadowPoints, 0).yz;
 #if !DEEP_SHADOW_BILINEAR
     return deepShadowTexel(clamp(ivec2(uvd.xy * vec2(size)), ivec2(0), size - 1), uvd.z);
@@ -99,6 +102,53 @@ float deepShadowVisibility(vec3 start) {
     return mix(mix(t00, t10, w.x), mix(t01, t11, w.x), w.y);
 #endif
 }
+
+float deepShadowVisibility(vec3 start) {
+    vec3 uvd;
+    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+    return deepShadowLookup(uvd);
+}
+#endif
+
+// LIGHT_AFFINE (set by the Raycaster for a directional light, whose map is orthographic): the
+// shadow ray's start is the sample moved by a constant, and the map's (u, v, depth) is affine
+// in it, so along a ray p = o + s d they step by a constant. beginLightRay(o, d) once per ray,
+// then lightVisibilityAlong(p, s) instead of lightVisibility(p): no shadow-ray set-up and no
+// projection per sample.
+#ifndef LIGHT_AFFINE
+#define LIGHT_AFFINE 0
+#endif
+#if LIGHT_AFFINE && (SHADOW_MODE == SHADOW_MAP || SHADOW_MODE == SHADOW_DEEP_MAP)
+#define LIGHT_MAP_AFFINE 1
+uniform mat4 textureToLightMap;  // texture position to (u, v, depth): LightFrame::orthographicProjection
+vec3 lightBiasOffset = vec3(0.0);  // the shadow ray's start minus the sample
+vec3 lightUvd0 = vec3(0.0);        // (u, v, depth) of the ray's start at s = 0
+vec3 lightUvdStep = vec3(0.0);     // and their change per unit s
+bool lightRayUnlit = false;        // no direction to the light: every sample sees it
+
+void beginLightRay(vec3 o, vec3 d) {
+    // shadowRay's start for a directional light: p + u shadowBias, u the unit-voxel direction.
+    float vLen = length(shadowLight * volumeDims);
+    lightRayUnlit = !(vLen > 1e-12);
+    lightBiasOffset = lightRayUnlit ? vec3(0.0) : shadowLight / vLen * shadowBias;
+    lightUvd0 = (textureToLightMap * vec4(o + lightBiasOffset, 1.0)).xyz;
+    lightUvdStep = mat3(textureToLightMap) * d;
+}
+
+float lightVisibilityAlong(vec3 p, float s) {
+    vec3 start = p + lightBiasOffset;
+    if (lightRayUnlit || any(lessThan(start, vec3(0.0))) || any(greaterThan(start, vec3(1.0))))
+        return 1.0;
+    vec3 uvd = lightUvd0 + lightUvdStep * s;
+    if (any(lessThan(uvd.xy, vec2(0.0))) || any(greaterThan(uvd.xy, vec2(1.0)))) return 1.0;
+#if SHADOW_MODE == SHADOW_MAP
+    return shadowMapLookup(uvd);
+#else
+    return deepShadowLookup(uvd);
+#endif
+}
+#else
+#define LIGHT_MAP_AFFINE 0
 #endif
 
 #if SHADOW_MODE == SHADOW_VOLUME

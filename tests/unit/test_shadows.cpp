@@ -75,6 +75,23 @@ TEST(LightFrameTest, RaysAndProjectionsAreInverse) {
     }
 }
 
+// The matrix the Raycaster steps along its rays (LIGHT_AFFINE) is the orthographic projection.
+TEST(LightFrameTest, OrthographicProjectionMatrixEqualsProject) {
+    glm::dmat4 t = referenceTextureToWorld(*constantVolume({16, 24, 8}));
+    for (const Light& l : {directional({0.3f, -1, 2}), directional({0, 1, 0}), directional({-2, 0.5f, -1})}) {
+        LightFrame f = makeLightFrame(l, t);
+        ASSERT_EQ(f.projection, LightFrame::Projection::Orthographic);
+        const glm::dmat4 m = f.orthographicProjection();
+        for (glm::dvec3 x : {glm::dvec3(0.0), glm::dvec3(0.3, -0.2, 0.9), glm::dvec3(-1.1, 0.7, 0.25)}) {
+            glm::dvec3 expected;
+            f.project(x, expected);
+            const glm::dvec4 got = m * glm::dvec4(x, 1.0);
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1e-12) << k;
+            EXPECT_EQ(got.w, 1.0);
+        }
+    }
+}
+
 TEST(LightFrameTest, TheWholeVolumeIsInsideTheMap) {
     glm::dmat4 t = referenceTextureToWorld(*constantVolume({16, 24, 8}));
     for (const Light& l : {directional({0.3f, -1, 2}), point({3, 4, 5}), point({0, 0, 0}),
