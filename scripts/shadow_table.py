@@ -67,7 +67,7 @@ def main():
         "",
         benchlib.machine(renderer, load) + ".",
         "",
-        "| technique | unshadowed, ms | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MB |",
+        "| technique | unshadowed, ms | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MiB |",
         "|---|---|---|---|---|---|---|",
     ]
     for label, nf, tf, p10, p90, nm, tm, gb in rows:
