@@ -164,6 +164,9 @@ void Network::connect(OutportBase& from, InportBase& to, std::size_t at) {
     std::string problem = connectionProblem(from, to);
     if (!problem.empty()) throw Error(problem);
     to.connected_ = &from;
+    // Whatever the inport consumed came from elsewhere: the new outport's data is new to it,
+    // even where the two outports' generation counters happen to agree.
+    to.consumedGeneration_ = ~std::uint64_t(0);
     from.connections_.push_back(&to);
     Connection c{&from, &to};
     connections_.insert(connections_.begin() + std::ptrdiff_t(std::min(at, connections_.size())), c);
@@ -179,6 +182,7 @@ void Network::disconnect(OutportBase& from, InportBase& to) {
     connections_.erase(it);
     std::erase(from.connections_, &to);
     to.connected_ = nullptr;
+    to.consumedGeneration_ = ~std::uint64_t(0);
     to.processor()->invalidate(InvalidationLevel::InvalidPorts);
     notify([&](NetworkObserver& o) { o.connectionRemoved(c); });
 }

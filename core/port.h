@@ -69,7 +69,8 @@ public:
     bool isConnected() const { return connected_ != nullptr; }
     OutportBase* connectedOutport() const { return connected_; }
     bool hasData() const { return connected_ && connected_->hasData(); }
-    /// True when the connected outport produced data this inport has not consumed yet.
+    /// True when the connected outport produced data this inport has not consumed yet; always
+    /// after a (re)connection, until the next evaluation consumes it.
     bool hasChanged() const {
         return connected_ && connected_->generation() != consumedGeneration_;
     }

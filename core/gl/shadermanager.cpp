@@ -101,6 +101,10 @@ struct Preprocessor {
             } else {
                 out += line;
                 out += '\n';
+                // GLSL skips the #line directives of a false block but counts its lines:
+                // an include inside one would shift every line after it. Restore the
+                // count where a block ends or changes branch.
+                if (word == "else" || word == "elif" || word == "endif") out += lineDirective(number, lineNo + 1);
             }
         }
         stack.pop_back();

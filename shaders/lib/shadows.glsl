@@ -136,11 +136,13 @@ void beginLightRay(vec3 o, vec3 d) {
 }
 
 float lightVisibilityAlong(vec3 p, float s) {
+    // Written as "not inside", so that NaN coordinates count as outside (lit), as in
+    // shadowRay and lightProject.
     vec3 start = p + lightBiasOffset;
-    if (lightRayUnlit || any(lessThan(start, vec3(0.0))) || any(greaterThan(start, vec3(1.0))))
+    if (lightRayUnlit || !(all(greaterThanEqual(start, vec3(0.0))) && all(lessThanEqual(start, vec3(1.0)))))
         return 1.0;
     vec3 uvd = lightUvd0 + lightUvdStep * s;
-    if (any(lessThan(uvd.xy, vec2(0.0))) || any(greaterThan(uvd.xy, vec2(1.0)))) return 1.0;
+    if (!(all(greaterThanEqual(uvd.xy, vec2(0.0))) && all(lessThanEqual(uvd.xy, vec2(1.0))))) return 1.0;
 #if SHADOW_MODE == SHADOW_MAP
     return shadowMapLookup(uvd);
 #else

@@ -113,6 +113,14 @@ TEST(ShadowRaysTest, DirectionalLightMatchesTheExactReference) {
     sv.resolution.set(64);
     sv.samplingRate.set(4.0f);
     expectMatchesReference(s, "shadowVolume", 0.05);
+    // The shadow map's coordinates step along the ray for a directional light (LIGHT_AFFINE),
+    // against the opaque model.
+    auto& mapper = s.addShadowProcessor<ShadowMapper>("mapper", "shadowMap");
+    s.net->link(*s.rc->property("shadowThreshold"), mapper.threshold);
+    mapper.filterSize.set(1);
+    mapper.samplingRate.set(4.0f);
+    mapper.resolution.set(128);
+    expectMatchesReference(s, "shadowMap", 0.2);
 }
 
 // Measured 3.2e-3 against 0.07: the binary test flips where the float and double fields cross

@@ -328,3 +328,21 @@ TEST(EvaluatorTest, ReportGpuTimeSumsTheTimedRunsOnly) {
     rep.runs = {notRun, nonsense};
     EXPECT_FALSE(rep.gpuMs().has_value());
 }
+
+// Processors that keep a result while their input "has not changed" (GradientPrecompute,
+// ShadowMapper, DeepShadowMapper) must see a reconnection to another source as a change,
+// even where both sources have produced equally often (equal generation counters).
+TEST(EvaluatorTest, ReconnectingToAnotherSourceCountsAsAChange) {
+    Chain c;
+    auto& other = add<NumberSource>(c.net, "other");
+    other.value.set(5.0f);
+    other.out.bumpGeneration();  // as often as src will have produced
+    Evaluator ev(c.net, nullptr, nullptr);
+    ev.evaluate();
+    ASSERT_EQ(other.out.generation(), c.src->out.generation());
+    EXPECT_FALSE(c.add1->a.hasChanged());
+    c.net.disconnect(c.src->out, c.add1->a);
+    EXPECT_FALSE(c.add1->a.hasChanged());  // nothing connected
+    c.net.connect(other.out, c.add1->a);
+    EXPECT_TRUE(c.add1->a.hasChanged()) << "the same generation number, but another outport";
+}

@@ -202,6 +202,15 @@ TEST_F(ShaderManagerTest, ErrorInMainFileAfterIncludeHasItsLine) {
     EXPECT_TRUE(contains(e, "undefinedThing")) << e;
 }
 
+// An include inside a false block: GLSL skips its #line directives but counts its lines, so
+// the line of an error after the block is restored at the #endif.
+TEST_F(ShaderManagerTest, ErrorAfterAnIncludeInAFalseBlockHasItsLine) {
+    const std::string e = errorOf(sm_, frag("falseblockerror.frag"));
+    const std::string where = (kShaders / "falseblockerror.frag").string() + ":6: error: ";
+    EXPECT_TRUE(contains(e, where)) << e;
+    EXPECT_TRUE(contains(e, "undefinedAfterFalseBlock")) << e;
+}
+
 TEST_F(ShaderManagerTest, IncludeCycleIsAnError) {
     const std::string e = errorOf(sm_, frag("cycle.frag"));
     EXPECT_TRUE(contains(e, (kShaders / "lib/cycle_b.glsl").string() + ":2: include cycle")) << e;
