@@ -249,43 +249,40 @@ void Network::onInvalidated(Processor& p) {
     notify([&](NetworkObserver& o) { o.processorInvalidated(p); });
 }
 
-std::vector<Processor*> Network::upstream(const Processor& p) const {
+namespace {
+/// Every processor reachable from p by repeated `neighbours(processor, visit)` calls, each
+/// once, in the order of a depth-first walk (p itself not included).
+template <class Neighbours>
+std::vector<Processor*> reachableFrom(const Processor& p, const Neighbours& neighbours) {
     std::vector<Processor*> out;
     std::vector<const Processor*> stack{&p};
     std::set<const Processor*> seen{&p};
     while (!stack.empty()) {
         const Processor* cur = stack.back();
         stack.pop_back();
-        for (auto* in : cur->inports()) {
-            if (!in->connectedOutport()) continue;
-            Processor* src = in->connectedOutport()->processor();
-            if (seen.insert(src).second) {
-                out.push_back(src);
-                stack.push_back(src);
+        neighbours(*cur, [&](Processor* next) {
+            if (seen.insert(next).second) {
+                out.push_back(next);
+                stack.push_back(next);
             }
-        }
+        });
     }
     return out;
 }
+}  // namespace
+
+std::vector<Processor*> Network::upstream(const Processor& p) const {
+    return reachableFrom(p, [](const Processor& cur, const auto& visit) {
+        for (auto* in : cur.inports())
+            if (in->connectedOutport()) visit(in->connectedOutport()->processor());
+    });
+}
 
 std::vector<Processor*> Network::downstream(const Processor& p) const {
-    std::vector<Processor*> out;
-    std::vector<const Processor*> stack{&p};
-    std::set<const Processor*> seen{&p};
-    while (!stack.empty()) {
-        const Processor* cur = stack.back();
-        stack.pop_back();
-        for (auto* outp : cur->outports()) {
-            for (auto* in : outp->connections()) {
-                Processor* dst = in->processor();
-                if (seen.insert(dst).second) {
-                    out.push_back(dst);
-                    stack.push_back(dst);
-                }
-            }
-        }
-    }
-    return out;
+    return reachableFrom(p, [](const Processor& cur, const auto& visit) {
+        for (auto* outp : cur.outports())
+            for (auto* in : outp->connections()) visit(in->processor());
+    });
 }
 
 std::vector<NetworkProblem> Network::validate() const {

@@ -1,6 +1,8 @@
 #include "core/rendertarget.h"
 
 #include "core/error.h"
+#include "core/gl/glbuffer.h"
+#include "core/gl/glprogram.h"
 #include "core/image/image.h"
 
 namespace lucent {
@@ -66,6 +68,22 @@ Image RenderTarget::readImage(int i) const {
                   img.pixels.begin() + std::ptrdiff_t(std::size_t(y) * size_.x * 4));
     }
     return img;
+}
+
+void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty) {
+    target.activate();
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    // Depth is written by the shader (first hit); the test must not discard fragments.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    program.use();
+    empty.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_DEPTH_TEST);
+    VertexArray::unbind();
+    RenderTarget::deactivate();
 }
 
 }  // namespace lucent

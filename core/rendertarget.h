@@ -12,6 +12,9 @@
 
 namespace lucent {
 
+class Program;
+class VertexArray;
+
 struct Image;
 
 class RenderTarget {
@@ -49,5 +52,11 @@ private:
     std::unique_ptr<Texture2D> depth_;
     Framebuffer fbo_;
 };
+
+/// A ray caster's pass: `program` (fullscreen.vert and a fragment shader that writes
+/// gl_FragDepth) over every pixel of `target`, with `empty` bound as the attribute-less vertex
+/// array. No blending or culling; depth is written as the shader says (the test always
+/// passes). Leaves the default state behind: depth test off, GL_LESS, no target bound.
+void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty);
 
 }  // namespace lucent

@@ -92,19 +92,7 @@ void AnisotropicRaycaster::process(ProcessContext& ctx) {
     vol->texture().bind(2);
     tfData->texture().bind(3);
 
-    target_->activate();
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    // Depth is written by the shader (first hit); the test must not discard fragments.
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    program->use();
-    empty_->bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_DEPTH_TEST);
-    VertexArray::unbind();
-    RenderTarget::deactivate();
+    drawDepthWritingPass(*target_, *program, *empty_);
     image.setData(target_);
 }
 
