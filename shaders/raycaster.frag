@@ -100,6 +100,21 @@ uniform mat4 textureToWorld;
 // The way back along the ray being traced: every shaded sample's view vector.
 vec3 rayViewVector = vec3(0.0, 0.0, 1.0);
 #define SHADE_VIEW_VECTOR rayViewVector
+#elif SHADING && !defined(SHADE_VIEW_VECTOR)
+// A perspective camera's primary ray runs from the eye, so normalize(eye - x) is the same
+// for every sample of it: once per ray (set in main) instead of once per sample. Not with
+// lighting = distant, whose viewer is at infinity anyway.
+#ifdef SHADE_DISTANT
+#if !SHADE_DISTANT
+#define SHADE_PER_RAY_VIEW 1
+#endif
+#else
+#define SHADE_PER_RAY_VIEW 1
+#endif
+#ifdef SHADE_PER_RAY_VIEW
+vec3 rayViewVector = vec3(0.0, 0.0, 1.0);
+#define SHADE_VIEW_VECTOR rayViewVector
+#endif
 #endif
 #if SHADING
 #include "lib/shading.glsl"
@@ -388,6 +403,11 @@ void main() {
     vec3 worldDir = mat3(textureToWorld) * dir;
 #if LIGHT_MAP_AFFINE
     beginLightRay(start, dir);
+#endif
+#ifdef SHADE_PER_RAY_VIEW
+    // Orthographic cameras keep the exact shader's -viewDirection (lighting = distant is
+    // exact against it for a directional light, to the last bit).
+    rayViewVector = shadeOrthographic ? -viewDirection : -normalize(worldDir);
 #endif
 #endif
     int skipped = 0;  // samples jumped over (SKIP_EMPTY)

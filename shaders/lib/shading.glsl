@@ -2,8 +2,10 @@
 // in by SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR (0 or 1). SHADE_DISTANT 1: the light and
 // the viewer at infinity, seen from the volume's centre (the Raycaster's `lighting =
 // distant`): every sample shares one light vector, view vector, half vector and attenuation
-// (core/shadinguniforms.h setDistantShadingUniforms), and only its normal differs. The ray
-// tracer's reflected and refracted rays keep their own view vector (SHADE_VIEW_VECTOR).
+// (core/shadinguniforms.h setDistantShadingUniforms), and only its normal differs.
+// SHADE_VIEW_VECTOR: an expression for the view vector of every sample of the ray being cast,
+// where it is the same along the ray (the Raycaster's primary rays from a perspective eye,
+// the ray tracer's reflected and refracted rays).
 #pragma once
 
 #ifndef SHADE_AMBIENT
@@ -71,7 +73,7 @@ struct SurfaceLight {
 SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
     SurfaceLight s;
 #ifdef SHADE_VIEW_VECTOR
-    s.V = SHADE_VIEW_VECTOR;  // the ray tracer's rays: the way back along the ray
+    s.V = SHADE_VIEW_VECTOR;  // the way back along the ray, set once per ray
 #elif SHADE_DISTANT
     s.V = distantView;
 #else
