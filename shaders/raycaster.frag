@@ -409,6 +409,7 @@ void main() {
     // exact against it for a directional light, to the last bit).
     rayViewVector = shadeOrthographic ? -viewDirection : -normalize(worldDir);
 #endif
+    beginShadingRay();  // after the ray's view vector (lib/shading.glsl)
 #endif
     int skipped = 0;  // samples jumped over (SKIP_EMPTY)
 #if RAY_SPAWN

@@ -57,6 +57,32 @@ const bool shadeOrthographic = CAMERA_ORTHOGRAPHIC != 0;
 #define shadeOrthographic (cameraOrthographic != 0)
 #endif
 
+// A directional light seen along a ray of one view vector (SHADE_VIEW_VECTOR): L and H are
+// the same for every sample of the ray. beginShadingRay(), once the ray's view vector is set,
+// computes them; where they degenerate (a zero light direction, V + L = 0) the samples fall
+// back to their normal as surfaceLight does.
+#if defined(SHADE_VIEW_VECTOR) && defined(LIGHT_DIRECTIONAL) && !SHADE_DISTANT
+#if LIGHT_DIRECTIONAL
+#define SHADE_PER_RAY_LIGHT 1
+#endif
+#endif
+#ifdef SHADE_PER_RAY_LIGHT
+vec3 rayLightVector = vec3(0.0, 0.0, 1.0);
+bool rayLightValid = false;
+vec3 rayHalfVector = vec3(0.0, 0.0, 1.0);
+bool rayHalfValid = false;
+void beginShadingRay() {
+    float len = length(lightPosition);
+    rayLightValid = len > 1e-12;
+    rayLightVector = rayLightValid ? lightPosition / len : vec3(0.0, 0.0, 1.0);
+    vec3 h = SHADE_VIEW_VECTOR + rayLightVector;
+    rayHalfValid = rayLightValid && !(length(h) < 1e-6);
+    rayHalfVector = rayHalfValid ? normalize(h) : vec3(0.0, 0.0, 1.0);
+}
+#else
+void beginShadingRay() {}
+#endif
+
 // x^s with x^0 = 1 for every x, including 0 (pow(0, 0) is undefined in GLSL).
 float safePow(float x, float s) { return s == 0.0 ? 1.0 : pow(max(x, 0.0), s); }
 
@@ -84,6 +110,9 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
 #if SHADE_DISTANT
     s.L = distantLight;
     s.att = distantAttenuation * visibility;
+#elif defined(SHADE_PER_RAY_LIGHT)
+    s.L = rayLightValid ? rayLightVector : s.N;
+    s.att = visibility;
 #else
     vec3 toLight = shadePointLight ? lightPosition - x : lightPosition;
     float toLightLength = length(toLight);
@@ -120,6 +149,14 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
 #if SHADE_DISTANT && !defined(SHADE_VIEW_VECTOR)
     // distantHalf is 0 where the light is opposite the viewer: N then, as per sample.
     vec3 H = dot(distantHalf, distantHalf) > 0.0 ? distantHalf : N;
+#elif defined(SHADE_PER_RAY_LIGHT)
+    vec3 H;
+    if (rayHalfValid) {
+        H = rayHalfVector;
+    } else {  // as below, per sample: L may be the sample's own normal
+        vec3 h = V + L;
+        H = length(h) < 1e-6 ? N : normalize(h);
+    }
 #else
     vec3 h = V + L;
     vec3 H = length(h) < 1e-6 ? N : normalize(h);
