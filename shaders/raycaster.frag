@@ -96,26 +96,8 @@ uniform float tfTexelSize;  // 1 / lookup-table resolution
 uniform mat3 gradientToWorld;  // M^-T diag(dims): voxel-unit gradient to world space
 uniform mat4 textureToWorld;
 #endif
-#if RAY_TRACING
-// The way back along the ray being traced: every shaded sample's view vector.
-vec3 rayViewVector = vec3(0.0, 0.0, 1.0);
-#define SHADE_VIEW_VECTOR rayViewVector
-#elif SHADING && !defined(SHADE_VIEW_VECTOR)
-// A perspective camera's primary ray runs from the eye, so normalize(eye - x) is the same
-// for every sample of it: once per ray (set in main) instead of once per sample. Not with
-// lighting = distant, whose viewer is at infinity anyway.
-#ifdef SHADE_DISTANT
-#if !SHADE_DISTANT
-#define SHADE_PER_RAY_VIEW 1
-#endif
-#else
-#define SHADE_PER_RAY_VIEW 1
-#endif
-#ifdef SHADE_PER_RAY_VIEW
-vec3 rayViewVector = vec3(0.0, 0.0, 1.0);
-#define SHADE_VIEW_VECTOR rayViewVector
-#endif
-#endif
+// Every shaded sample's view vector, once per ray (rayViewVector, set in main).
+#include "lib/rayview.glsl"
 #if SHADING
 #include "lib/shading.glsl"
 #include "lib/shadows.glsl"
@@ -379,13 +361,6 @@ void main() {
         fragColor = overBackground(vec4(0.0), env);
         return;
     }
-#if RAY_TRACING
-#if SHADING && SHADE_DISTANT
-    rayViewVector = distantView;  // primary rays see the distant viewer, as the Raycaster does
-#else
-    rayViewVector = -normalize(directionToWorld * dir);
-#endif
-#endif
 #endif
 #if RAY_INPUT
     vec4 env = environment(dir);
@@ -404,10 +379,17 @@ void main() {
 #if LIGHT_MAP_AFFINE
     beginLightRay(start, dir);
 #endif
-#ifdef SHADE_PER_RAY_VIEW
-    // Orthographic cameras keep the exact shader's -viewDirection (lighting = distant is
-    // exact against it for a directional light, to the last bit).
-    rayViewVector = shadeOrthographic ? -viewDirection : -normalize(worldDir);
+#if defined(SHADE_PER_RAY_VIEW) && !RAY_INPUT
+#if SHADE_DISTANT
+    rayViewVector = distantView;  // the ray tracer's primary rays see the distant viewer too
+#else
+    // The eye seen from the ray's middle: within the entry and exit points' rounding of
+    // every sample's normalize(eye - x), however short the ray. Orthographic cameras keep
+    // the exact shader's -viewDirection (lighting = distant is exact against it for a
+    // directional light, to the last bit).
+    rayViewVector = shadeOrthographic ? -viewDirection
+                                      : normalize(eyePosition - (worldStart + 0.5 * worldDir));
+#endif
 #endif
     beginShadingRay();  // after the ray's view vector (lib/shading.glsl)
 #endif

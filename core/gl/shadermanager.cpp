@@ -110,8 +110,16 @@ struct Preprocessor {
         stack.pop_back();
     }
 
-    void include(const fs::path& from, int fromNumber, int lineNo, const std::string& arg) {
+    void include(const fs::path& from, int fromNumber, int lineNo, std::string arg) {
         const std::string where = from.string() + ":" + std::to_string(lineNo) + ": ";
+        // A comment may follow the file name: #include "lib/x.glsl"  // why
+        if (!arg.empty() && (arg.front() == '"' || arg.front() == '<')) {
+            std::size_t close = arg.find(arg.front() == '"' ? '"' : '>', 1);
+            if (close != std::string::npos) {
+                std::size_t rest = arg.find_first_not_of(" \t", close + 1);
+                if (rest != std::string::npos && arg.compare(rest, 2, "//") == 0) arg.erase(close + 1);
+            }
+        }
         if (arg.size() < 2 || !((arg.front() == '"' && arg.back() == '"') ||
                                 (arg.front() == '<' && arg.back() == '>')))
             throw ShaderError(where + "malformed #include " + arg + " (expected \"file\")");

@@ -4,8 +4,8 @@
 // distant`): every sample shares one light vector, view vector, half vector and attenuation
 // (core/shadinguniforms.h setDistantShadingUniforms), and only its normal differs.
 // SHADE_VIEW_VECTOR: an expression for the view vector of every sample of the ray being cast,
-// where it is the same along the ray (the Raycaster's primary rays from a perspective eye,
-// the ray tracer's reflected and refracted rays).
+// where it is the same along the ray (lib/rayview.glsl: primary rays, and the ray tracer's
+// reflected and refracted rays).
 #pragma once
 
 #ifndef SHADE_AMBIENT
@@ -60,7 +60,8 @@ const bool shadeOrthographic = CAMERA_ORTHOGRAPHIC != 0;
 // A directional light seen along a ray of one view vector (SHADE_VIEW_VECTOR): L and H are
 // the same for every sample of the ray. beginShadingRay(), once the ray's view vector is set,
 // computes them; where they degenerate (a zero light direction, V + L = 0) the samples fall
-// back to their normal as surfaceLight does.
+// back to their normal as surfaceLight does. A shader that defines SHADE_VIEW_VECTOR must
+// call beginShadingRay() for every ray before shading (raycaster.frag does).
 #if defined(SHADE_VIEW_VECTOR) && defined(LIGHT_DIRECTIONAL) && !SHADE_DISTANT
 #if LIGHT_DIRECTIONAL
 #define SHADE_PER_RAY_LIGHT 1

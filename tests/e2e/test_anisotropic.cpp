@@ -228,6 +228,7 @@ TEST(AnisotropicRaycasterTest, HeadOnStrandLightingIsExactForEveryGradientMethod
         for (const char* method : {"forward", "backward", "central", "sobel", "filteredSobel"}) {
             set(*s.an, "gradient", method);
             s.run();
+            ASSERT_FALSE(s.anGrab->image.pixels.empty()) << "the render failed";
             for (int ch = 0; ch < 3; ++ch)
                 EXPECT_NEAR(s.anGrab->image.at(8, 8, ch), expected[ch], 2e-5)
                     << cfg.source << " " << method << " channel " << ch;

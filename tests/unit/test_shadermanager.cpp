@@ -109,6 +109,14 @@ TEST_F(ShaderManagerTest, IncludeOnceAndSourceStringNumbers) {
     // Include-once: one definition compiled, and it renders (NestedIncludesResolveAndRender).
 }
 
+// A trailing comment after the file name, as C allows; anything else after it stays an error.
+TEST_F(ShaderManagerTest, IncludeMayEndInAComment) {
+    auto prog = sm_.program(frag("commentinclude.frag"));
+    EXPECT_EQ(render(*prog), glm::vec4(0.125f, 0.0f, 0.0f, 1.0f));
+    const std::string e = errorOf(sm_, frag("badinclude.frag"));
+    EXPECT_TRUE(contains(e, (kShaders / "badinclude.frag").string() + ":2: malformed #include")) << e;
+}
+
 // An include inside a block the preprocessor drops must not hide the file from a later
 // include: the guards are GLSL's own, evaluated with the block.
 TEST_F(ShaderManagerTest, AnIncludeInAFalseBlockDoesNotHideTheFileFromALaterOne) {

@@ -12,6 +12,8 @@
 // raycaster.frag's own includes of them add nothing.
 #include "lib/sampling.glsl"
 #include "lib/compositing.glsl"
+// lib/rayview.glsl before lib/shading.glsl: the same per-ray view vector as the Raycaster.
+#include "lib/rayview.glsl"
 #include "lib/shading.glsl"
 #include "lib/kajiyakay.glsl"
 

@@ -1,0 +1,3 @@
+#version 450 core
+#include "common.glsl" junk
+void main() {}
