@@ -1,6 +1,5 @@
 #include "core/fileutil.h"
 
-
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -110,10 +109,10 @@ std::string readFile(const std::filesystem::path& path) {
 }
 
 std::filesystem::path cacheDirectory(const std::string& kind) {
-    auto env = environmentValue;
-    if (auto d = env("LUCENT_CACHE_DIR"); !d.empty()) return std::filesystem::path(d) / kind;
-    if (auto d = env("XDG_CACHE_HOME"); !d.empty()) return std::filesystem::path(d) / "lucent" / kind;
-    if (auto d = env("HOME"); !d.empty()) return std::filesystem::path(d) / ".cache" / "lucent" / kind;
+    if (auto d = environmentValue("LUCENT_CACHE_DIR"); !d.empty()) return std::filesystem::path(d) / kind;
+    if (auto d = environmentValue("XDG_CACHE_HOME"); !d.empty())
+        return std::filesystem::path(d) / "lucent" / kind;
+    if (auto d = environmentValue("HOME"); !d.empty()) return std::filesystem::path(d) / ".cache" / "lucent" / kind;
     return {};
 }
 

@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "core/paths.h"
-#include "core/strutil.h"
 
 #ifndef LUCENT_BUILD_PLUGIN_DIR
 #define LUCENT_BUILD_PLUGIN_DIR ""

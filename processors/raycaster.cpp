@@ -130,10 +130,11 @@ Raycaster::Inputs Raycaster::gatherInputs() const {
     return in;
 }
 
-const LightFrame* Raycaster::lightMapFrame(const Inputs& in) {
-    if (in.shadowMap) return &in.shadowMap->frame;
-    if (in.deepShadowMap) return &in.deepShadowMap->frame;
-    return nullptr;
+const LightFrame* Raycaster::affineLightMap(const Inputs& in) const {
+    const LightFrame* f = in.shadowMap       ? &in.shadowMap->frame
+                          : in.deepShadowMap ? &in.deepShadowMap->frame
+                                             : nullptr;
+    return f && lightMapIsAffine(*f, light.get()) ? f : nullptr;
 }
 
 std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const {
@@ -141,8 +142,7 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     // The deep shadow map's lookup filter comes with its data, not with a property of ours.
     if (in.deepShadowMap) defines["DEEP_SHADOW_BILINEAR"] = in.deepShadowMap->bilinear ? "1" : "0";
     // A directional light's map coordinates step along the ray instead of being projected.
-    if (const LightFrame* f = lightMapFrame(in); f && lightMapIsAffine(*f, light.get()))
-        defines["LIGHT_AFFINE"] = "1";
+    if (affineLightMap(in)) defines["LIGHT_AFFINE"] = "1";
     if (in.colorBleeding) defines["COLOR_BLEEDING_TRILINEAR"] = in.colorBleeding->trilinear ? "1" : "0";
     // So does the precomputed gradients' encoding.
     if (in.gradients && in.gradients->packed) {
@@ -180,8 +180,7 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
     if (shadows.get() != "none")
         setShadowRayUniforms(program, light.get(), frame.textureToWorld,
                              {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});
-    if (const LightFrame* f = lightMapFrame(in); f && lightMapIsAffine(*f, light.get()))
-        setAffineLightMapUniforms(program, *f, frame.textureToWorld);
+    if (const LightFrame* f = affineLightMap(in)) setAffineLightMapUniforms(program, *f, frame.textureToWorld);
     if (in.shadowMap) {
         setLightFrameUniforms(program, in.shadowMap->frame);
         program.setUniform("shadowFilterRadius", in.shadowMap->filterRadius);

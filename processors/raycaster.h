@@ -110,8 +110,9 @@ protected:
     Inputs gatherInputs() const;
     /// shaderDefines() plus what comes with the data (the deep shadow map's filter).
     std::map<std::string, std::string> definesFor(const Inputs& in) const;
-    /// The frame of the light map the inputs hold (shadow map or deep shadow map), if any.
-    static const LightFrame* lightMapFrame(const Inputs& in);
+    /// The frame of the light map the inputs hold (shadow map or deep shadow map) where its
+    /// coordinates step along the ray (LIGHT_AFFINE: a directional light), else null.
+    const LightFrame* affineLightMap(const Inputs& in) const;
     /// Sets every uniform the properties and the data give, for the image size in.size.
     void setUniforms(Program& program, const Inputs& in) const;
     /// Binds the entry and exit points to units 0 and 1 and the volume, transfer function,

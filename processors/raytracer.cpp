@@ -42,6 +42,7 @@ void RayTracer::process(ProcessContext& ctx) {
     FrameUniforms frame;
     ViewFrame view = viewFrame(camera.get(), *in.volume, in.size);
     frame.directionToWorld = glm::mat3(view.textureToWorld);
+    frame.directionToTexture = glm::inverse(frame.directionToWorld);
     frame.clipToTexture = glm::inverse(view.textureToClip());
     frame.regions = parseIndexRegions(rt.indexRegions.get());
     int passes = 0;
@@ -57,7 +58,7 @@ void RayTracer::process(ProcessContext& ctx) {
 // (each generation's textures are overwritten only after both kinds of its rays are done).
 void RayTracer::FrameUniforms::set(Program& program, const RayTracingProperties& rt) const {
     program.setUniform("directionToWorld", directionToWorld);
-    program.setUniform("directionToTexture", glm::inverse(directionToWorld));
+    program.setUniform("directionToTexture", directionToTexture);
     program.setUniform("clipToTexture", clipToTexture);
     program.setUniform("skyColor", rt.skyColor.get());
     program.setUniform("hitValue", rt.hit.get() == "iso" ? rt.isoValue.get() : rt.hitThreshold.get());

@@ -52,6 +52,7 @@ private:
     /// What every pass of one frame sets alike, computed once per frame.
     struct FrameUniforms {
         glm::mat3 directionToWorld{1.0f};
+        glm::mat3 directionToTexture{1.0f};
         glm::mat4 clipToTexture{1.0f};
         std::vector<IndexRegion> regions;
         void set(Program& program, const RayTracingProperties& rt) const;

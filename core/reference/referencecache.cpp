@@ -174,11 +174,12 @@ ReferenceResult renderReferenceCached(const ReferenceScene& scene, const Referen
     }
     std::string key = referenceCacheKey(scene);
     result.cacheFile = referenceCacheFile(dir, key);
-    if (readReferenceCacheFile(result.cacheFile, key, scene.size, result.image)) {
+    auto hit = [&] {
         result.cacheHit = true;
         if (progress) progress(1.0);
         return result;
-    }
+    };
+    if (readReferenceCacheFile(result.cacheFile, key, scene.size, result.image)) return hit();
     // Before the one cache root, references lay in $LUCENT_CACHE_DIR itself: one found there
     // moves into its folder (a failed move only leaves it where it was).
     if (auto root = environmentValue("LUCENT_CACHE_DIR"); !root.empty()) {
@@ -188,9 +189,7 @@ ReferenceResult renderReferenceCached(const ReferenceScene& scene, const Referen
             std::filesystem::create_directories(dir, ec);
             if (!ec) std::filesystem::rename(legacy, result.cacheFile, ec);
             if (ec) result.cacheFile = legacy;
-            result.cacheHit = true;
-            if (progress) progress(1.0);
-            return result;
+            return hit();
         }
     }
     result.image = renderReference(scene, progress);

@@ -15,6 +15,15 @@ const int MAX_SHADOW_SAMPLES = 1 << 16;
 // Alpha rays stop once the light is dimmed below this (the rest changes it by less).
 const float SHADOW_MIN_TRANSMITTANCE = 1e-4;
 
+// The unit-voxel direction u (|u * volumeDims| = 1) of the texture-space vector v toward the
+// light, and v's length in voxel lengths. False (u = 0) where v has no direction.
+bool shadowDirection(vec3 v, out vec3 u, out float vLen) {
+    vLen = length(v * volumeDims);
+    bool some = vLen > 1e-12;
+    u = some ? v / vLen : vec3(0.0);
+    return some;
+}
+
 // The start of p's shadow ray, its unit-voxel direction u (|u * volumeDims| = 1) and its
 // length in voxel lengths. False when the light is closer than the bias, or the start lies
 // outside the box (nothing can shadow it then: the box is convex).
@@ -23,9 +32,8 @@ bool shadowRay(vec3 p, out vec3 start, out vec3 u, out float lengthVoxels) {
     u = vec3(0.0);
     lengthVoxels = 0.0;
     vec3 v = shadowLightIsPoint != 0 ? shadowLight - p : shadowLight;
-    float vLen = length(v * volumeDims);
-    if (!(vLen > 1e-12)) return false;  // the light sits on the sample
-    u = v / vLen;
+    float vLen;
+    if (!shadowDirection(v, u, vLen)) return false;  // the light sits on the sample
     float toLight = shadowLightIsPoint != 0 ? vLen : 1e30;
     if (shadowBias >= toLight) return false;
     start = p + u * shadowBias;

@@ -128,9 +128,10 @@ bool lightRayUnlit = false;        // no direction to the light: every sample se
 
 void beginLightRay(vec3 o, vec3 d) {
     // shadowRay's start for a directional light: p + u shadowBias, u the unit-voxel direction.
-    float vLen = length(shadowLight * volumeDims);
-    lightRayUnlit = !(vLen > 1e-12);
-    lightBiasOffset = lightRayUnlit ? vec3(0.0) : shadowLight / vLen * shadowBias;
+    vec3 u;
+    float vLen;
+    lightRayUnlit = !shadowDirection(shadowLight, u, vLen);
+    lightBiasOffset = u * shadowBias;
     lightUvd0 = (textureToLightMap * vec4(o + lightBiasOffset, 1.0)).xyz;
     lightUvdStep = mat3(textureToLightMap) * d;
 }
