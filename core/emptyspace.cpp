@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "core/error.h"
 #include "core/gl/gltexture.h"
 #include "core/gl/glprogram.h"
 #include "core/reference/referencefield.h"
 #include "core/scene.h"
+#include "core/strutil.h"
 #include "core/transferfunction.h"
 #include "core/volume.h"
 
@@ -65,6 +68,37 @@ std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const Transf
     return occupied;
 }
 
+double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks) {
+    if (occupied.size() != std::size_t(bricks.x) * bricks.y * bricks.z)
+        throw Error("interiorEmptyFraction: " + std::to_string(occupied.size()) +
+                    " bricks for a grid of " + formatSize(bricks));
+    auto at = [&](glm::ivec3 c) {
+        return occupied[(std::size_t(c.z) * bricks.y + c.y) * bricks.x + c.x] != 0;
+    };
+    long long span = 0, empty = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        for (int a = 0; a < bricks[u]; ++a)
+            for (int b = 0; b < bricks[v]; ++b) {
+                int first = -1, last = -1, count = 0;
+                for (int k = 0; k < bricks[axis]; ++k) {
+                    glm::ivec3 c(0);
+                    c[axis] = k;
+                    c[u] = a;
+                    c[v] = b;
+                    if (!at(c)) continue;
+                    if (first < 0) first = k;
+                    last = k;
+                    ++count;
+                }
+                if (first < 0) continue;
+                span += last - first + 1;
+                empty += last - first + 1 - count;
+            }
+    }
+    return span > 0 ? double(empty) / double(span) : 0.0;
+}
+
 OccupancyCache::OccupancyCache() = default;
 OccupancyCache::~OccupancyCache() = default;
 
@@ -80,6 +114,7 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
     iso_ = isoValue;
     margin_ = margin;
     std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
+    interiorEmpty_ = lucent::interiorEmptyFraction(occupied, ranges_->bricks);
     if (!texture_) {
         texture_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
                                                occupied.data());

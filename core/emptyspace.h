@@ -35,6 +35,13 @@ BrickRanges computeBrickRanges(const Volume& volume, int brickSize = 8);
 std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const TransferFunction& tf,
                                          double isoValue = -1.0, double margin = 1e-4);
 
+/// How much empty space lies inside the occupied part of the volume, view-independently: over
+/// every row of bricks along x, y and z, the empty bricks between the row's first and last
+/// occupied brick, as a fraction of the bricks from the first to the last (0 where no brick
+/// is occupied). A ray caster that skips only the empty bricks before the first and after
+/// the last occupied one (SKIP_ENDS) samples about this fraction of its samples for nothing.
+double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
+
 /// What a processor that skips empty space keeps (lib/emptyspace.glsl, define SKIP_EMPTY):
 /// the brick ranges of its volume (made once per volume) and the R8 occupancy texture (re-made
 /// only when the transfer function's keys or the iso value change: a camera or light move
@@ -51,6 +58,8 @@ public:
     /// Binds the occupancy to unit 15 and sets `brickSize`, as lib/emptyspace.glsl reads them.
     void bind(Program& program) const;
     bool ready() const { return texture_ != nullptr; }
+    /// interiorEmptyFraction of the current occupancy.
+    double interiorEmptyFraction() const { return interiorEmpty_; }
 
 private:
     std::weak_ptr<const Volume> volume_;
@@ -59,6 +68,7 @@ private:
     std::vector<TFKey> keys_;
     double iso_ = -1.0;
     double margin_ = 0.0;
+    double interiorEmpty_ = 0.0;
 };
 
 }  // namespace lucent

@@ -37,7 +37,7 @@ Raycaster::Raycaster() : RaycastingProperties(Role::Gpu) {
              &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
              &specular, &lighting, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
              &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &emptySpaceSkipping,
-             &countSamples})
+             &emptySpaceMode, &countSamples})
         addProperty(*p);
 }
 
@@ -153,7 +153,15 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     // Shaded samples read value and gradient with one fetch where the texels hold both.
     if (in.gradients && in.gradients->carriesValue && defines.count("SHADING"))
         defines["GRADIENT_CARRIES_VALUE"] = "1";
+    if (defines.count("SKIP_EMPTY") && skipsEndsOnly()) defines["SKIP_ENDS"] = "1";
     return defines;
+}
+
+bool Raycaster::skipsEndsOnly() const {
+    if (!skipping() || !skipEndsAllowed()) return false;
+    const std::string& mode = emptySpaceMode.get();
+    if (mode == "auto") return occupancy_.interiorEmptyFraction() <= kEndsOnlyInteriorEmpty;
+    return mode == "ends";
 }
 
 void Raycaster::setUniforms(Program& program, const Inputs& in) const {
@@ -243,14 +251,18 @@ void Raycaster::process(ProcessContext& ctx) {
     if (!target_) target_ = std::make_shared<RenderTarget>(in.size);
     else target_->resize(in.size);
 
+    updateOccupancy(in);  // before the defines: emptySpaceMode auto looks at it
     auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", definesFor(in)});
-    updateOccupancy(in);
     setUniforms(*program, in);
     bindInputs(in);
     resetSampleCounter();
 
     drawDepthWritingPass(*target_, *program, *empty_);
     readSampleCounter(ctx);
+    if (skipping()) {
+        ctx.stats["interiorEmpty"] = occupancy_.interiorEmptyFraction();
+        ctx.stats["skipEndsOnly"] = skipsEndsOnly() ? 1.0 : 0.0;
+    }
     image.setData(target_);
 }
 

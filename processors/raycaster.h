@@ -58,6 +58,12 @@ namespace lucent {
 ///                 (0..16, default 1), for every technique: avoids self-shadowing acne.
 ///   emptySpaceSkipping  jump over bricks of 8^3 voxels where the transfer function is
 ///                 transparent (core/emptyspace.h); the image does not change (default on).
+///   emptySpaceMode  ends | bricks | auto: jump only over the empty bricks before the
+///                 first and after the last occupied one along the ray, outside the sampling
+///                 loop, which then tests no occupancy (ends; the fastest for compact
+///                 objects), or at every sample (bricks; for empty space between occupied
+///                 bricks), or ends where at most kEndsOnlyInteriorEmpty of the occupied
+///                 part is empty (interiorEmptyFraction), else bricks (auto, default).
 ///   countSamples  count the volume samples taken (one atomic add per ray) and report them
 ///                 as the "samples" statistic, for samples-per-second figures; off by
 ///                 default, and compiled out when off.
@@ -65,6 +71,11 @@ class Raycaster : public Processor, public RaycastingProperties {
     LUCENT_PROCESSOR(Raycaster, "Raycaster", "Rendering",
                      "Front-to-back direct volume rendering with opacity correction and shading")
 public:
+    /// emptySpaceMode auto skips at the ends only up to this interiorEmptyFraction: beyond it
+    /// the samples in the empty bricks inside cost more than the test at every sample
+    /// (docs/performance.md).
+    static constexpr double kEndsOnlyInteriorEmpty = 0.05;
+
     Raycaster();
     void initialize(ProcessContext& ctx) override;
     void process(ProcessContext& ctx) override;
@@ -129,6 +140,11 @@ protected:
     virtual bool skippingAllowed() const { return true; }
     /// Whether this frame skips empty space: the property on, and allowed.
     bool skipping() const { return emptySpaceSkipping.get() && skippingAllowed(); }
+    /// Whether its shader may skip only at the rays' ends (SKIP_ENDS): not where a ray looks
+    /// for a hit (the RayTracer), which must test every brick it passes.
+    virtual bool skipEndsAllowed() const { return true; }
+    /// Whether this frame skips only at the ends (emptySpaceMode; needs updateOccupancy).
+    bool skipsEndsOnly() const;
     /// Makes the occupancy of the bricks for this frame's volume and transfer function
     /// (OccupancyCache: a camera move re-uses it), bound to unit 15 by setUniforms.
     void updateOccupancy(const Inputs& in);

@@ -96,6 +96,14 @@ RaycastingProperties::RaycastingProperties(Role role, bool gpu)
                                "image does not change)"
                              : "Ignored (the reference samples everywhere; skipping changes no pixel)",
                          true, program(gpu)),
+      emptySpaceMode("emptySpaceMode", "Empty space skipped",
+                     gpu ? "Where rays jump over empty bricks: only before the first and after "
+                           "the last occupied one (ends: no test inside the sampling loop), at "
+                           "every sample (bricks), or ends unless much of the occupied part is "
+                           "empty (auto). The image does not change"
+                         : "Ignored (the reference samples everywhere)",
+                     {{"auto", "Auto"}, {"ends", "Ends of the ray"}, {"bricks", "Every brick"}},
+                     "auto", program(gpu)),
       countSamples("countSamples", "Count samples",
                    gpu ? "Report the number of volume samples taken (statistic 'samples')"
                        : "Ignored (the reference reports no statistic)",

@@ -43,6 +43,7 @@ struct RaycastingProperties {
     FloatProperty shadowThreshold;
     FloatProperty shadowBias;
     BoolProperty emptySpaceSkipping;
+    OptionProperty emptySpaceMode;
     BoolProperty countSamples;
 
 private:

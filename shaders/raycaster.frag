@@ -22,7 +22,10 @@
 //     HIT_ISO            1: a hit where s crosses isoValue; 0: where TF alpha crosses it
 //     ENVIRONMENT_GRADIENT  1: rays leaving the volume see a sky gradient
 //   SKIP_EMPTY           1: jump over bricks whose occupancy (unit 15) is 0: transparent for
-//                        the transfer function everywhere (core/emptyspace.h)
+//                        the transfer function everywhere (core/emptyspace.h), with
+//     SKIP_ENDS          1: only those before the first and after the last occupied brick,
+//                        outside the sampling loop, which then tests no occupancy (the
+//                        Raycaster's emptySpaceMode; not with RAY_SPAWN); 0: at every sample
 //   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
 //   SHADE_FUNCTION       extension point for plugins: a function with shadeBlinnPhong's
 //                        signature (color, world gradient, |g| in voxels, world position,
@@ -81,6 +84,14 @@ uniform mat4 textureToClip;    // for the depth of the first contributing sample
 
 #ifdef SKIP_EMPTY
 #include "lib/emptyspace.glsl"
+#ifndef SKIP_ENDS
+#define SKIP_ENDS 0
+#endif
+#if SKIP_ENDS && RAY_SPAWN
+#error "SKIP_ENDS: a ray looking for its hit skips empty bricks at every sample"
+#endif
+#else
+#define SKIP_ENDS 0
 #endif
 
 #if SHADING || RAY_SPAWN
@@ -371,7 +382,14 @@ void main() {
     vec4 acc = vec4(0.0);
     bool hit = false;
     vec3 firstP = vec3(0.0);
-    int taken = n;
+    // The loop visits samples [first, end): all of them, or (SKIP_ENDS) those from the first
+    // to the last in an occupied brick. Samples jumped over are transparent: the image is
+    // the same either way.
+    int first = 0, end = n;
+#if SKIP_ENDS
+    skipEmptyEnds(start, dir, n, first, end);
+#endif
+    int taken = end;
 #if SHADING
     // World positions along the ray (textureToWorld is affine): one multiply-add a sample.
     vec3 worldStart = (textureToWorld * vec4(start, 1.0)).xyz;
@@ -393,7 +411,7 @@ void main() {
 #endif
     beginShadingRay();  // after the ray's view vector (lib/shading.glsl)
 #endif
-    int skipped = 0;  // samples jumped over (SKIP_EMPTY)
+    int skipped = first;  // samples jumped over before `taken` (SKIP_EMPTY)
 #if RAY_SPAWN
     bool spawned = false;
     bool stopped = false;       // the march ended at the hit (r + t = 1)
@@ -401,11 +419,14 @@ void main() {
     float previous = 0.0;       // ray parameter of the last sample on the ray's own side
     float across = 0.0;         // and of the first sample across
 #endif
-    for (int i = 0; i < n; ++i) {
+    for (int i = first; i < end; ++i) {
         // Midpoint rule: sample i sits at the centre of its segment.
         float s = (float(i) + 0.5) / float(n);
         vec3 p = start + dir * s;
-#ifdef SKIP_EMPTY
+#if defined(SKIP_EMPTY) && !SKIP_ENDS
+        // Code in the loop costs llvmpipe on every iteration, taken or not: this test and jump
+        // cost a quarter of an unshaded sample (docs/performance.md), paid where empty
+        // bricks lie between occupied ones.
 #if RAY_SPAWN
         // Before its hit, a ray inside the material looks for where it leaves: a
         // transparent brick may be that place.

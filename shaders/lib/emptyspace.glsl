@@ -21,3 +21,28 @@ bool emptyBrick(vec3 p, out vec3 cell) {
 float brickLeave(vec3 start, vec3 dir, vec3 cell) {
     return boxExit(start, dir, cell * brickSize / volumeDims, (cell + 1.0) * brickSize / volumeDims);
 }
+
+// And at which it enters it.
+float brickEnter(vec3 start, vec3 dir, vec3 cell) {
+    return boxEntry(start, dir, cell * brickSize / volumeDims, (cell + 1.0) * brickSize / volumeDims);
+}
+
+// Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / n to
+// those from the first to the last sample in an occupied brick (first = end: none): the empty
+// bricks at both ends, jumped over brick by brick from either end of the ray.
+void skipEmptyEnds(vec3 start, vec3 dir, int n, out int first, out int end) {
+    first = 0;
+    while (first < n) {
+        vec3 cell;
+        if (!emptyBrick(start + dir * ((float(first) + 0.5) / float(n)), cell)) break;
+        // Every sample up to where the ray leaves the brick lies in it.
+        first = max(int(ceil(brickLeave(start, dir, cell) * float(n) - 0.5)), first + 1);
+    }
+    end = n;
+    while (end > first) {
+        vec3 cell;
+        if (!emptyBrick(start + dir * ((float(end - 1) + 0.5) / float(n)), cell)) break;
+        // And every sample from where it enters the brick.
+        end = max(min(int(floor(brickEnter(start, dir, cell) * float(n) - 0.5)) + 1, end - 1), first);
+    }
+}

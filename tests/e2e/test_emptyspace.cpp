@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "core/emptyspace.h"
+#include "core/error.h"
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
 #include "core/shadowdata.h"
@@ -24,18 +25,25 @@ std::unique_ptr<VolumeSource> shape(const char* name, int size) {
     return src;
 }
 
-/// Renders with skipping off and on; expects identical pixels and returns the two sample
-/// counts.
-std::pair<double, double> compareSkipping(Scene& s) {
+/// Renders with skipping off and on (emptySpaceMode `mode`); expects identical pixels and
+/// returns the two sample counts.
+std::pair<double, double> compareSkipping(Scene& s, const char* mode = "bricks") {
     s.rc->countSamples.set(true);
     s.rc->emptySpaceSkipping.set(false);
     EvaluationReport off = s.run();
     Image plain = s.grab->image;
     s.rc->emptySpaceSkipping.set(true);
+    s.rc->emptySpaceMode.set(mode);
     EvaluationReport on = s.run();
     ImageMetrics m = compareImages(s.grab->image, plain);
-    EXPECT_EQ(m.maxAbs, 0.0) << "rmse " << m.rmse;
+    EXPECT_EQ(m.maxAbs, 0.0) << mode << ": rmse " << m.rmse;
     return {off.find("raycaster")->stats.at("samples"), on.find("raycaster")->stats.at("samples")};
+}
+
+/// Whether the last frame's Raycaster skipped at the rays' ends only (emptySpaceMode).
+bool skippedEndsOnly(Scene& s) {
+    EvaluationReport r = s.run();
+    return r.find("raycaster")->stats.at("skipEndsOnly") != 0.0;
 }
 
 }  // namespace
@@ -49,13 +57,63 @@ TEST(EmptySpaceSkipping, SameImageFewerSamples) {
     s.eep->camera.fromString("eye=1.2 2.2 3;center=0 0 0;up=0 1 0;fovy=35");
     s.rc->shading.set("phong");
     s.rc->shadows.set("alphaRays");
-    auto [off, on] = compareSkipping(s);
-    std::printf("  samples %.0f -> %.0f\n", off, on);
+    auto [off, on] = compareSkipping(s, "bricks");
+    // Skipping at the ends only also samples the empty bricks between the torus's sides
+    // (few at 6^3 bricks): at least as many samples as at every brick, far fewer than none.
+    auto [off1, ends] = compareSkipping(s, "ends");
+    std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", off, on, ends);
+    EXPECT_EQ(off1, off);
     EXPECT_LT(on, 0.6 * off);
+    EXPECT_GE(ends, on);
+    EXPECT_LT(ends, 0.6 * off);
     // A transfer function that is opaque everywhere leaves nothing to skip.
     s.tf->keys.fromString("0 1 1 1 0.2; 1 1 1 1 0.2");
-    auto [off2, on2] = compareSkipping(s);
-    EXPECT_EQ(on2, off2);
+    for (const char* mode : {"bricks", "ends"}) {
+        auto [off2, on2] = compareSkipping(s, mode);
+        EXPECT_EQ(on2, off2) << mode;
+    }
+    s.rc->emptySpaceMode.set("auto");
+    EXPECT_TRUE(skippedEndsOnly(s));  // nothing empty inside
+}
+
+// A compact object (a sphere) seen from inside and outside the volume, perspective and
+// orthographic: skipping at the ends only jumps the air on both sides, the same pixels.
+TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
+    Scene s(shape("sphere", 40));
+    s.net->setImageSize({48, 48});
+    // Visible from the value 0.6 on (radius 0.27): the corner bricks are empty.
+    s.tf->keys.fromString("0 0 0 0 0; 0.6 0 0 0 0; 0.8 1 0.6 0.3 0.5; 1 1 1 1 0.9");
+    s.rc->shading.set("phong");
+    for (const char* camera : {"eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35",
+                               "eye=0.85 0.85 0.85;center=0 0 0;up=0 1 0;fovy=60",
+                               "eye=2 1 2.5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=1.6"}) {
+        s.eep->camera.fromString(camera);
+        auto [off, ends] = compareSkipping(s, "ends");
+        auto [off1, bricks] = compareSkipping(s, "bricks");
+        EXPECT_LT(ends, 0.5 * off) << camera;
+        EXPECT_GT(ends, 0.0) << camera;
+        // No ray of these meets an empty brick between occupied ones: the same samples.
+        EXPECT_EQ(ends, bricks) << camera;
+    }
+    s.rc->emptySpaceMode.set("auto");
+    EXPECT_TRUE(skippedEndsOnly(s));
+}
+
+// The Cornell box is empty inside its walls: skipping at the ends only would sample that
+// air, so auto skips at every brick. Both keep the pixels.
+TEST(EmptySpaceSkipping, AutoSkipsEveryBrickWhereTheInsideIsEmpty) {
+    Scene s(shape("cornell", 48));
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.2 0 0 0 0; 0.25 1 0.2 0.2 0.6; 1 0.9 0.9 0.9 0.8");
+    // Through the right wall: the air inside lies between it and the sphere or left wall.
+    s.eep->camera.fromString("eye=2.2 0.1 0.6;center=0 0 0;up=0 1 0;fovy=35");
+    auto [off, bricks] = compareSkipping(s, "bricks");
+    auto [off1, ends] = compareSkipping(s, "ends");
+    std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", off, bricks, ends);
+    EXPECT_GT(ends, 1.5 * bricks);
+    EXPECT_LE(ends, off);  // these rays enter and leave through walls: nothing at the ends
+    s.rc->emptySpaceMode.set("auto");
+    EXPECT_FALSE(skippedEndsOnly(s));
 }
 
 // The ray tracer's iso hit may lie where the transfer function is transparent: bricks that
@@ -149,6 +207,24 @@ TEST(EmptySpaceSkipping, BrickRangesAndOccupancy) {
     EXPECT_EQ(brickOccupancy(r, clear)[0], 0);
     EXPECT_EQ(brickOccupancy(r, clear, 0.7)[0], 1);
     EXPECT_EQ(brickOccupancy(r, clear, 0.7)[2], 0);
+}
+
+// The empty bricks between a row's first and last occupied one, over the rows along x, y, z.
+TEST(EmptySpaceSkipping, InteriorEmptyFraction) {
+    // x: 1 0 0 1 is a span of 4 with 2 empty; along y and z each occupied brick is a span of
+    // 1; the empty columns have no span.
+    EXPECT_DOUBLE_EQ(interiorEmptyFraction({1, 0, 0, 1}, {4, 1, 1}), 2.0 / 8.0);
+    EXPECT_DOUBLE_EQ(interiorEmptyFraction({0, 1, 1, 0}, {4, 1, 1}), 0.0);
+    EXPECT_DOUBLE_EQ(interiorEmptyFraction({0, 0, 0, 0}, {2, 2, 1}), 0.0);
+    // 2 x 2 x 1 with one empty corner: no row has an empty brick between occupied ones.
+    EXPECT_DOUBLE_EQ(interiorEmptyFraction({1, 1, 1, 0}, {2, 2, 1}), 0.0);
+    try {
+        interiorEmptyFraction({1, 0}, {2, 2, 1});
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("2 bricks for a grid of 2x2x1"), std::string::npos)
+            << e.what();
+    }
 }
 
 }  // namespace lucent::test
