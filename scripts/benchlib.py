@@ -1,5 +1,5 @@
-"""Shared pieces of the table scripts (shadow_table.py, raytrace_table.py, vtk_compare.py):
-the machine's description and one `lucent bench` run as parsed JSON."""
+"""Shared pieces of the table scripts (shadow_table.py, raytrace_table.py, vtk_compare.py,
+floor_compare.py): the machine's description and one `lucent bench` run as parsed JSON."""
 import argparse
 import datetime
 import json
@@ -22,12 +22,14 @@ def cpu_model():
     return platform.processor() or "unknown CPU"
 
 
-def bench(lucent, network, size, frames, *extra):
+def bench(lucent, network, size, frames, *extra, env=None):
     """`lucent bench NETWORK --json --size SIZE --frames FRAMES --warmup 1 EXTRA...`: the
-    configs (exits naming the network when one of them failed) and the renderer."""
+    configs (exits naming the network when one of them failed) and the renderer. `env`: the
+    environment of the run (default: this process's)."""
     cmd = [lucent, "bench", network, "--json", "--size", size, "--frames", str(frames),
            "--warmup", "1", *extra]
-    out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True,
+                                    env=env).stdout)
     for c in out["configs"]:
         if "error" in c:
             sys.exit(f"{network}: {c['error']}")
