@@ -124,6 +124,11 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
     }
 }
 
+bool OccupancyCache::skipEndsOnly(const std::string& mode) const {
+    if (mode == "auto") return interiorEmpty_ <= kEndsOnlyInteriorEmpty;
+    return mode == "ends";
+}
+
 void OccupancyCache::bind(Program& program) const {
     if (!texture_) return;
     program.setUniform("brickSize", float(ranges_->brickSize));

@@ -4,6 +4,7 @@
 // hold anything visible. A ray caster jumps over the others without changing a pixel.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -42,6 +43,11 @@ std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const Transf
 /// the last occupied one (SKIP_ENDS) samples about this fraction of its samples for nothing.
 double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
 
+/// emptySpaceMode auto skips at the rays' ends only up to this interiorEmptyFraction: beyond
+/// it the samples in the empty bricks inside cost more than the test at every sample
+/// (docs/performance.md).
+inline constexpr double kEndsOnlyInteriorEmpty = 0.05;
+
 /// What a processor that skips empty space keeps (lib/emptyspace.glsl, define SKIP_EMPTY):
 /// the brick ranges of its volume (made once per volume) and the R8 occupancy texture (re-made
 /// only when the transfer function's keys or the iso value change: a camera or light move
@@ -60,6 +66,9 @@ public:
     bool ready() const { return texture_ != nullptr; }
     /// interiorEmptyFraction of the current occupancy.
     double interiorEmptyFraction() const { return interiorEmpty_; }
+    /// Whether a processor with emptySpaceMode `mode` (ends | bricks | auto) skips at the
+    /// rays' ends only (SKIP_ENDS) for the current occupancy.
+    bool skipEndsOnly(const std::string& mode) const;
 
 private:
     std::weak_ptr<const Volume> volume_;

@@ -158,10 +158,7 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
 }
 
 bool Raycaster::skipsEndsOnly() const {
-    if (!skipping() || !skipEndsAllowed()) return false;
-    const std::string& mode = emptySpaceMode.get();
-    if (mode == "auto") return occupancy_.interiorEmptyFraction() <= kEndsOnlyInteriorEmpty;
-    return mode == "ends";
+    return skipping() && skipEndsAllowed() && occupancy_.skipEndsOnly(emptySpaceMode.get());
 }
 
 void Raycaster::setUniforms(Program& program, const Inputs& in) const {

@@ -62,8 +62,9 @@ namespace lucent {
 ///                 first and after the last occupied one along the ray, outside the sampling
 ///                 loop, which then tests no occupancy (ends; the fastest for compact
 ///                 objects), or at every sample (bricks; for empty space between occupied
-///                 bricks), or ends where at most kEndsOnlyInteriorEmpty of the occupied
-///                 part is empty (interiorEmptyFraction), else bricks (auto, default).
+///                 bricks), or ends where at most kEndsOnlyInteriorEmpty (core/emptyspace.h)
+///                 of the occupied part is empty (interiorEmptyFraction), else bricks
+///                 (auto, default). Shadow rays follow the same mode.
 ///   countSamples  count the volume samples taken (one atomic add per ray) and report them
 ///                 as the "samples" statistic, for samples-per-second figures; off by
 ///                 default, and compiled out when off.
@@ -71,11 +72,6 @@ class Raycaster : public Processor, public RaycastingProperties {
     LUCENT_PROCESSOR(Raycaster, "Raycaster", "Rendering",
                      "Front-to-back direct volume rendering with opacity correction and shading")
 public:
-    /// emptySpaceMode auto skips at the ends only up to this interiorEmptyFraction: beyond it
-    /// the samples in the empty bricks inside cost more than the test at every sample
-    /// (docs/performance.md).
-    static constexpr double kEndsOnlyInteriorEmpty = 0.05;
-
     Raycaster();
     void initialize(ProcessContext& ctx) override;
     void process(ProcessContext& ctx) override;

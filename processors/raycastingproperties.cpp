@@ -18,6 +18,10 @@ std::vector<OptionProperty::Option> lightingOptions() {
             {"distant", "Distant: light and viewer at infinity, seen from the volume's centre"}};
 }
 
+std::vector<OptionProperty::Option> emptySpaceModeOptions() {
+    return {{"auto", "Auto"}, {"ends", "Ends of the ray"}, {"bricks", "Every brick"}};
+}
+
 namespace {
 
 using Role = RaycastingProperties::Role;
@@ -102,8 +106,7 @@ RaycastingProperties::RaycastingProperties(Role role, bool gpu)
                            "every sample (bricks), or ends unless much of the occupied part is "
                            "empty (auto). The image does not change"
                          : "Ignored (the reference samples everywhere)",
-                     {{"auto", "Auto"}, {"ends", "Ends of the ray"}, {"bricks", "Every brick"}},
-                     "auto", program(gpu)),
+                     emptySpaceModeOptions(), "auto", program(gpu)),
       countSamples("countSamples", "Count samples",
                    gpu ? "Report the number of volume samples taken (statistic 'samples')"
                        : "Ignored (the reference reports no statistic)",

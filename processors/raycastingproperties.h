@@ -13,6 +13,9 @@ namespace lucent {
 std::vector<OptionProperty::Option> shadowOptions();
 /// The Raycaster's `lighting` values (exact, distant).
 std::vector<OptionProperty::Option> lightingOptions();
+/// Where rays skip empty space (`emptySpaceMode` of the Raycaster and the ShadowVolume):
+/// auto, ends, bricks (OccupancyCache::skipEndsOnly).
+std::vector<OptionProperty::Option> emptySpaceModeOptions();
 
 struct RaycastingProperties {
     /// Gpu: the Raycaster's descriptions, and the invalidation of its shader (a property that

@@ -7,6 +7,7 @@
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
 #include "core/shadinguniforms.h"
+#include "processors/raycastingproperties.h"
 
 namespace lucent {
 
@@ -20,7 +21,12 @@ ShadowVolumeProcessor::ShadowVolumeProcessor()
       emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
                          "Jump over bricks where the transfer function is transparent (the "
                          "cache does not change)",
-                         true) {
+                         true),
+      emptySpaceMode("emptySpaceMode", "Empty space skipped",
+                     "Where the cells' rays jump over empty bricks: only at their ends (ends: no "
+                     "test inside the loop), at every sample (bricks), or ends unless much of "
+                     "the occupied part is empty (auto). The cache does not change",
+                     emptySpaceModeOptions(), "auto") {
     addPort(volume);
     addPort(tf);
     addPort(shadowVolume);
@@ -29,6 +35,7 @@ ShadowVolumeProcessor::ShadowVolumeProcessor()
     addProperty(samplingRate);
     addProperty(format);
     addProperty(emptySpaceSkipping);
+    addProperty(emptySpaceMode);
     resolution.setQualityKnob();
     samplingRate.setQualityKnob();
     format.setQualityKnob();
@@ -52,6 +59,7 @@ void ShadowVolumeProcessor::process(ProcessContext& ctx) {
     if (emptySpaceSkipping.get()) {
         defines["SKIP_EMPTY"] = "1";
         occupancy_.update(vol, *tfData);
+        if (occupancy_.skipEndsOnly(emptySpaceMode.get())) defines["SKIP_ENDS"] = "1";
     }
     auto program = ctx.shaders->program({"", "", "shadowvolume.comp", defines});
     if (emptySpaceSkipping.get()) occupancy_.bind(*program);

@@ -24,6 +24,7 @@ namespace lucent {
 ///   format        float16 (2 bytes per cell, default) | float32.
 ///   emptySpaceSkipping  the cells' shadow rays jump over bricks where the transfer function
 ///                 is transparent (core/emptyspace.h; default on): the same cache, sooner.
+///   emptySpaceMode  ends | bricks | auto (default): as the Raycaster's, for the cells' rays.
 class ShadowVolumeProcessor : public Processor {
     LUCENT_PROCESSOR(ShadowVolumeProcessor, "ShadowVolume", "Lighting",
                      "Precomputed light transmittance per voxel (3D shadow cache)")
@@ -44,6 +45,7 @@ public:
     FloatProperty samplingRate;
     OptionProperty format;
     BoolProperty emptySpaceSkipping;
+    OptionProperty emptySpaceMode;
 
 private:
     OccupancyCache occupancy_;

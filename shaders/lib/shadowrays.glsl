@@ -11,6 +11,10 @@ uniform float shadowRate;        // samples per voxel length along the shadow ra
 uniform float shadowThreshold;   // opaque rays: the opacity that blocks the light
 uniform float shadowBias;        // voxel lengths between the sample and the ray's start
 
+#ifndef SKIP_ENDS
+#define SKIP_ENDS 0
+#endif
+
 const int MAX_SHADOW_SAMPLES = 1 << 16;
 // Alpha rays stop once the light is dimmed below this (the rest changes it by less).
 const float SHADOW_MIN_TRANSMITTANCE = 1e-4;
@@ -51,14 +55,19 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     int n = int(clamp(ceil(len * shadowRate), 1.0, float(MAX_SHADOW_SAMPLES)));
     float dt = len / float(n);
     float T = 1.0;
+    int first = 0, end = n;
 #ifdef SKIP_EMPTY
     // Transparent bricks dim nothing and block nothing (unless a threshold of 0 makes every
-    // sample block): the ray jumps over them on its own sample grid, as the primary rays do.
+    // sample block): the ray jumps over them on its own sample grid, as the primary rays do,
+    // at its ends only where they do (SKIP_ENDS: raycaster.frag).
     bool skip = !opaque || shadowThreshold > 0.0;
+#if SKIP_ENDS
+    if (skip) skipEmptyEnds(o, u * len, n, first, end);
 #endif
-    for (int i = 0; i < n; ++i) {
+#endif
+    for (int i = first; i < end; ++i) {
         vec3 q = o + u * ((float(i) + 0.5) * dt);
-#ifdef SKIP_EMPTY
+#if defined(SKIP_EMPTY) && !SKIP_ENDS
         vec3 cell;
         if (skip && emptyBrick(q, cell)) {
             i = max(int(ceil(brickLeave(o, u, cell) / dt - 0.5)) - 1, i);
