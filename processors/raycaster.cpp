@@ -158,7 +158,7 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
 }
 
 bool Raycaster::skipsEndsOnly() const {
-    return skipping() && skipEndsAllowed() && occupancy_.skipEndsOnly(emptySpaceMode.get());
+    return skipping() && occupancy_.skipEndsOnly(emptySpaceMode.get());
 }
 
 void Raycaster::setUniforms(Program& program, const Inputs& in) const {

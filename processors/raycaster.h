@@ -136,10 +136,9 @@ protected:
     virtual bool skippingAllowed() const { return true; }
     /// Whether this frame skips empty space: the property on, and allowed.
     bool skipping() const { return emptySpaceSkipping.get() && skippingAllowed(); }
-    /// Whether its shader may skip only at the rays' ends (SKIP_ENDS): not where a ray looks
-    /// for a hit (the RayTracer), which must test every brick it passes.
-    virtual bool skipEndsAllowed() const { return true; }
-    /// Whether this frame skips only at the ends (emptySpaceMode; needs updateOccupancy).
+    /// Whether this frame skips only at the ends (emptySpaceMode; needs updateOccupancy). A
+    /// pass whose rays look for a hit (the RayTracer's RAY_SPAWN) must not: it needs the
+    /// test at every brick it passes.
     bool skipsEndsOnly() const;
     /// Makes the occupancy of the bricks for this frame's volume and transfer function
     /// (OccupancyCache: a camera move re-uses it), bound to unit 15 by setUniforms.

@@ -104,7 +104,8 @@ RaycastingProperties::RaycastingProperties(Role role, bool gpu)
                      gpu ? "Where rays jump over empty bricks: only before the first and after "
                            "the last occupied one (ends: no test inside the sampling loop), at "
                            "every sample (bricks), or ends unless much of the occupied part is "
-                           "empty (auto). The image does not change"
+                           "empty (auto). The image does not change (the RayTracer's passes "
+                           "that look for hits: always bricks)"
                          : "Ignored (the reference samples everywhere)",
                      emptySpaceModeOptions(), "auto", program(gpu)),
       countSamples("countSamples", "Count samples",

@@ -80,6 +80,8 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     if (generation > 0) defines["RAY_INPUT"] = "1";
     if (spawn) {
         defines["RAY_SPAWN"] = "1";
+        // Its rays look for their hit in every brick they pass (raycaster.frag).
+        defines.erase("SKIP_ENDS");
         if (rt.effectiveReflectivity() + rt.effectiveTransmissivity() >= 1.0f)
             defines["SPAWN_STOPS"] = "1";
     } else {

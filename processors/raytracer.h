@@ -40,7 +40,6 @@ protected:
     bool needsGradients() const override;
     double skipIsoValue() const override;
     bool skippingAllowed() const override;
-    bool skipEndsAllowed() const override { return false; }
 
 private:
     /// The secondary rays of one generation: reflected (0) and refracted (1), each an

@@ -7,7 +7,7 @@ load; each round's ratio is Lucent's raycaster GPU time per sample taken over th
 and the table gives the median over the rounds.
 
 usage: scripts/floor_compare.py [--lucent build/bin/lucent] [--size 512x512] [--frames 5]
-                                [--rounds 5] [--markdown FILE]
+                                [--rounds 5] [--out out/floor.md]
 """
 import os
 import statistics
@@ -55,7 +55,6 @@ def main():
     ap = benchlib.parser(__doc__, "out/floor.md")
     ap.add_argument("--size", default="512x512")
     ap.add_argument("--rounds", type=int, default=5)
-    ap.add_argument("--markdown", default=None, help="also write the table to this file")
     a = ap.parse_args()
     load = os.getloadavg()[0]
     ratios = {label: [] for label, _, _ in MODES}
@@ -88,10 +87,10 @@ def main():
                      f"{statistics.median(ratios[label]):.2f}× |")
     text = "\n".join(lines) + "\n"
     print(text)
-    if a.markdown:
-        os.makedirs(os.path.dirname(os.path.abspath(a.markdown)), exist_ok=True)
-        with open(a.markdown, "w") as f:
-            f.write(text)
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    with open(a.out, "w") as f:
+        f.write(text)
+    print(f"wrote {a.out}", file=sys.stderr)
 
 
 if __name__ == "__main__":

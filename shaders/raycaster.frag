@@ -91,6 +91,7 @@ uniform mat4 textureToClip;    // for the depth of the first contributing sample
 #error "SKIP_ENDS: a ray looking for its hit skips empty bricks at every sample"
 #endif
 #else
+#undef SKIP_ENDS
 #define SKIP_ENDS 0
 #endif
 
@@ -441,7 +442,9 @@ void main() {
 #if RAY_SPAWN
                 if (!spawned) previous = (float(last) + 0.5) / float(n);
 #endif
-                skipped += last - i + 1;
+                // Only the samples the ray has: a brick at the volume's far edge may reach
+                // beyond its last one.
+                skipped += min(last, end - 1) - i + 1;
                 i = last;
                 continue;
             }

@@ -38,6 +38,7 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, out int first, out int end) {
         // Every sample up to where the ray leaves the brick lies in it.
         first = max(int(ceil(brickLeave(start, dir, cell) * float(n) - 0.5)), first + 1);
     }
+    first = min(first, n);  // the last brick may reach beyond the ray's last sample
     end = n;
     while (end > first) {
         vec3 cell;

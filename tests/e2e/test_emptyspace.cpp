@@ -95,8 +95,39 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
         // No ray of these meets an empty brick between occupied ones: the same samples.
         EXPECT_EQ(ends, bricks) << camera;
     }
+    // Opaque shadow rays skip at their ends too: the same pixels.
+    s.rc->shadows.set("opaqueRays");
+    s.rc->shadowThreshold.set(0.3f);
+    auto [off2, ends2] = compareSkipping(s, "ends");
+    EXPECT_LT(ends2, off2);
     s.rc->emptySpaceMode.set("auto");
     EXPECT_TRUE(skippedEndsOnly(s));
+}
+
+// A volume whose size is not a multiple of the brick size ends in partial bricks, which a
+// jump may cross beyond the ray's last sample. A block of whole bricks (voxels 10-29 of 44:
+// bricks 1-3, whose aprons do not reach bricks 0 and 4) has no empty brick between occupied
+// ones along any ray, so both modes take exactly the same samples, and count them alike.
+TEST(EmptySpaceSkipping, PartialBricksAtTheFarEdgeAreCountedOnce) {
+    auto feed = std::make_unique<VolumeFeed>();
+    auto v = std::make_shared<Volume>(glm::ivec3(44), VoxelType::UInt8);
+    std::fill_n(v->as<std::uint8_t>(), v->voxelCount(), std::uint8_t(0));
+    for (int z = 10; z < 30; ++z)
+        for (int y = 10; y < 30; ++y)
+            for (int x = 10; x < 30; ++x) v->setVoxel(x, y, z, 255);
+    feed->volume = v;
+    Scene s(std::move(feed));
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.6 1 0.8 0.6 0.05; 1 1 1 1 0.05");
+    s.rc->ertThreshold.set(1.0f);  // every ray runs to the far edge
+    for (const char* camera : {"eye=-1.3 -1.9 -2.7;center=0 0 0;up=0 1 0;fovy=35",
+                               "eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35"}) {
+        s.eep->camera.fromString(camera);
+        auto [off, bricks] = compareSkipping(s, "bricks");
+        auto [off1, ends] = compareSkipping(s, "ends");
+        EXPECT_EQ(bricks, ends) << camera;
+        EXPECT_LT(ends, 0.7 * off) << camera;
+    }
 }
 
 // The Cornell box is empty inside its walls: skipping at the ends only would sample that
@@ -111,7 +142,7 @@ TEST(EmptySpaceSkipping, AutoSkipsEveryBrickWhereTheInsideIsEmpty) {
     auto [off1, ends] = compareSkipping(s, "ends");
     std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", off, bricks, ends);
     EXPECT_GT(ends, 1.5 * bricks);
-    EXPECT_LE(ends, off);  // these rays enter and leave through walls: nothing at the ends
+    EXPECT_EQ(ends, off);  // these rays enter and leave through walls: nothing at the ends
     s.rc->emptySpaceMode.set("auto");
     EXPECT_FALSE(skippedEndsOnly(s));
 }
@@ -133,8 +164,12 @@ TEST(EmptySpaceSkipping, KeepsTheRayTracersIsoSurface) {
     rt.rt.depth.set(2);
     rt.rt.environment.set("gradient");
     auto [off, on] = compareSkipping(s);
-    std::printf("  samples %.0f -> %.0f\n", off, on);
+    // At the ends only: the passes that look for hits still test every brick (the shader
+    // refuses SKIP_ENDS with RAY_SPAWN); the last generation skips at its rays' ends.
+    auto [off1, ends] = compareSkipping(s, "ends");
+    std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", off, on, ends);
     EXPECT_LT(on, off);
+    EXPECT_LT(ends, off);
 }
 
 // The light caches skip the same way: a shadow map (first hits, bisected after the march)

@@ -4,10 +4,9 @@
 // script's ratios would be nonsense.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include "core/image/metrics.h"
 #include "testscene.h"
+#include "tests/common/scopedenv.h"
 
 namespace lucent::test {
 namespace {
@@ -39,9 +38,12 @@ TEST(FloorShader, RendersTheVolumeAndCountsItsSamples) {
     Scene lucent(torus());
     configure(lucent);
     const double own = samples(lucent);
-    ::setenv("LUCENT_SHADER_PATH", LUCENT_SOURCE_DIR "/tests/bench/floor", 1);
-    Scene floor(torus());  // its ShaderManager reads the path now
-    ::unsetenv("LUCENT_SHADER_PATH");
+    std::unique_ptr<Scene> made;
+    {
+        ScopedEnv path("LUCENT_SHADER_PATH", LUCENT_SOURCE_DIR "/tests/bench/floor");
+        made = std::make_unique<Scene>(torus());  // its ShaderManager reads the path now
+    }
+    Scene& floor = *made;
     configure(floor);
     const double bare = samples(floor);
     // The same rays and sample counts; without opacity correction the floor's rays stop a

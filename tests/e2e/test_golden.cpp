@@ -9,6 +9,7 @@
 #include "core/networkxml.h"
 #include "processors/builtin.h"
 #include "processors/referenceraycaster.h"
+#include "tests/common/scopedenv.h"
 #include "tests/e2e/testscene.h"
 
 using namespace lucent;
@@ -24,7 +25,7 @@ struct Golden {
 /// Loads `network`, renders its Raycaster at the finest settings and a ReferenceRaycaster
 /// with the same property values, both at 256x256, and compares them.
 Golden renderGolden(const std::string& network) {
-    ::setenv("LUCENT_NO_REFERENCE_CACHE", "1", 1);
+    ScopedEnv noCache("LUCENT_NO_REFERENCE_CACHE", "1");
     ProcessorRegistry registry;
     registerBuiltinProcessors(registry);
     auto gl = GLContext::create(GLBackend::OSMesa);
