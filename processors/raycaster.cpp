@@ -256,11 +256,14 @@ void Raycaster::process(ProcessContext& ctx) {
 
     drawDepthWritingPass(*target_, *program, *empty_);
     readSampleCounter(ctx);
-    if (skipping()) {
-        ctx.stats["interiorEmpty"] = occupancy_.interiorEmptyFraction();
-        ctx.stats["skipEndsOnly"] = skipsEndsOnly() ? 1.0 : 0.0;
-    }
+    reportSkipping(ctx);
     image.setData(target_);
+}
+
+void Raycaster::reportSkipping(ProcessContext& ctx) const {
+    if (!skipping()) return;
+    ctx.stats["interiorEmpty"] = occupancy_.interiorEmptyFraction();
+    ctx.stats["skipEndsOnly"] = skipsEndsOnly() ? 1.0 : 0.0;
 }
 
 }  // namespace lucent

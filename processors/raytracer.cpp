@@ -48,6 +48,7 @@ void RayTracer::process(ProcessContext& ctx) {
     int passes = 0;
     trace(ctx, in, frame, 0, 0, passes);
     readSampleCounter(ctx);
+    reportSkipping(ctx);
     ctx.stats["passes"] = passes;
     image.setData(target_);
 }
