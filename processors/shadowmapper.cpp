@@ -6,6 +6,7 @@
 #include "core/scene.h"
 #include "core/shadinguniforms.h"
 #include "core/strutil.h"
+#include "processors/raycastingproperties.h"
 
 namespace lucent {
 
@@ -20,7 +21,12 @@ ShadowMapper::ShadowMapper()
       emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
                          "Jump over bricks where the transfer function is transparent (the map "
                          "does not change)",
-                         true) {
+                         true),
+      emptySpaceMode("emptySpaceMode", "Empty space skipped",
+                     "Where the light's rays jump over empty bricks: only at their ends (ends: "
+                     "no test inside the loop), at every sample (bricks), or ends unless much "
+                     "of the occupied part is empty (auto). The map does not change",
+                     emptySpaceModeOptions(), "auto") {
     addPort(volume);
     addPort(tf);
     addPort(shadowMap);
@@ -30,6 +36,7 @@ ShadowMapper::ShadowMapper()
     addProperty(samplingRate);
     addProperty(filterSize);
     addProperty(emptySpaceSkipping);
+    addProperty(emptySpaceMode);
     resolution.setQualityKnob();
     samplingRate.setQualityKnob();
     filterSize.setQualityKnob();
@@ -43,7 +50,7 @@ void ShadowMapper::process(ProcessContext& ctx) {
     const int res = resolution.get();
     const std::string key = lightToString(light.get()) + "|" + std::to_string(res) + "|" +
                             formatFloat(threshold.get()) + "|" + formatFloat(samplingRate.get()) +
-                            (emptySpaceSkipping.get() ? "|skip" : "");
+                            (emptySpaceSkipping.get() ? "|skip|" + emptySpaceMode.get() : "");
 
     const bool render = !depth_ || volume.hasChanged() || tf.hasChanged() || key != renderedFor_;
     if (render) {
@@ -57,6 +64,7 @@ void ShadowMapper::process(ProcessContext& ctx) {
         if (skip) {
             defines["SKIP_EMPTY"] = "1";
             occupancy_.update(vol, *tfData);
+            if (occupancy_.skipEndsOnly(emptySpaceMode.get())) defines["SKIP_ENDS"] = "1";
         }
         auto program = ctx.shaders->program({"", "", "shadowmapper.comp", defines});
         if (skip) occupancy_.bind(*program);

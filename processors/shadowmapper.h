@@ -29,6 +29,7 @@ namespace lucent {
 ///                 widths take the next odd one). Changing it re-uses the rendered map.
 ///   emptySpaceSkipping  the light's rays jump over bricks where the transfer function is
 ///                 transparent (core/emptyspace.h; default on): the same map, sooner.
+///   emptySpaceMode  ends | bricks | auto (default): as the Raycaster's, for the light's rays.
 /// A camera change does not re-run it; a light, volume or transfer-function change does.
 /// Statistic "rendered": 1 when the map was rendered, 0 when only the filter changed.
 class ShadowMapper : public Processor {
@@ -49,6 +50,7 @@ public:
     FloatProperty samplingRate;
     IntProperty filterSize;
     BoolProperty emptySpaceSkipping;
+    OptionProperty emptySpaceMode;
 
 private:
     std::shared_ptr<Texture2D> depth_;

@@ -1,7 +1,8 @@
 // ShadowMapper: per texel of the light's map, the LightFrame depth of the first point along
 // the texel's ray whose opacity reaches `threshold`, or noOccluder (docs/shadows.md).
 // SKIP_EMPTY (threshold > 0 only): the rays jump over transparent bricks
-// (lib/emptyspace.glsl) on their own sample grid, the same map.
+// (lib/emptyspace.glsl) on their own sample grid, the same map; with SKIP_ENDS only over
+// those before their first and after their last occupied brick, outside the loop.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "lib/sampling.glsl"
@@ -18,6 +19,9 @@ uniform float threshold;
 uniform float noOccluder;
 #ifdef SKIP_EMPTY
 #include "lib/emptyspace.glsl"
+#endif
+#ifndef SKIP_ENDS
+#define SKIP_ENDS 0
 #endif
 
 const int MAX_SAMPLES = 1 << 16;
@@ -38,9 +42,14 @@ void main() {
         float ds = (s1 - s0) / float(n);
         float below = s0;   // the last depth known to be below the threshold (or the entry)
         float above = -1.0; // the first sample's depth at or above it
-        for (int i = 0; i < n; ++i) {
+        int first = 0, end = n;
+#if defined(SKIP_EMPTY) && SKIP_ENDS
+        skipEmptyEnds(o + s0 * d, (s1 - s0) * d, n, first, end);
+        if (first > 0) below = s0 + (float(first - 1) + 0.5) * ds;  // a transparent sample
+#endif
+        for (int i = first; i < end; ++i) {
             float s = s0 + (float(i) + 0.5) * ds;
-#ifdef SKIP_EMPTY
+#if defined(SKIP_EMPTY) && !SKIP_ENDS
             vec3 cell;
             if (emptyBrick(o + s * d, cell)) {
                 // Every sample up to where the ray leaves the brick is below the threshold.

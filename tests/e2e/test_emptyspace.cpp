@@ -173,8 +173,8 @@ TEST(EmptySpaceSkipping, KeepsTheRayTracersIsoSurface) {
 }
 
 // The light caches skip the same way: a shadow map (first hits, bisected after the march)
-// and a shadow volume (alpha shadow rays, at every brick and at their ends only) of a torus
-// in empty space are the same texels bit for bit with skipping on, for a point and a
+// and a shadow volume (alpha shadow rays) of a torus in empty space are the same texels bit
+// for bit with skipping on, at every brick and at the rays' ends only, for a point and a
 // directional light.
 TEST(EmptySpaceSkipping, LightCachesAreTheSameTexels) {
     auto gl = GLContext::create(GLBackend::OSMesa);
@@ -197,11 +197,12 @@ TEST(EmptySpaceSkipping, LightCachesAreTheSameTexels) {
         for (const char* light : {"type=point;position=2 3 2", "type=directional;position=0.3 1 0.2"}) {
             mapper.light.fromString(light);
             sv.light.fromString(light);
-            // Skipping off, on at every brick, on at the rays' ends only (the shadow volume).
+            // Skipping off, on at every brick, on at the rays' ends only.
             std::vector<float> depth[3], transmittance[3];
             for (int skip = 0; skip < 3; ++skip) {
                 mapper.emptySpaceSkipping.set(skip > 0);
                 sv.emptySpaceSkipping.set(skip > 0);
+                mapper.emptySpaceMode.set(skip == 2 ? "ends" : "bricks");
                 sv.emptySpaceMode.set(skip == 2 ? "ends" : "bricks");
                 auto rep = ev.evaluate({&mapper, &sv});
                 ASSERT_TRUE(rep.ok()) << rep.errors.front();
@@ -209,6 +210,7 @@ TEST(EmptySpaceSkipping, LightCachesAreTheSameTexels) {
                 transmittance[skip] = sv.shadowVolume.data()->transmittance->readFloats(1);
             }
             EXPECT_EQ(depth[1], depth[0]) << light;
+            EXPECT_EQ(depth[2], depth[0]) << light;
             EXPECT_EQ(transmittance[1], transmittance[0]) << light;
             EXPECT_EQ(transmittance[2], transmittance[0]) << light;
             // Not vacuous: the map has hits and misses, the volume shadow and light.
