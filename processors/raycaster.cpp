@@ -256,14 +256,14 @@ void Raycaster::process(ProcessContext& ctx) {
 
     drawDepthWritingPass(*target_, *program, *empty_);
     readSampleCounter(ctx);
-    reportSkipping(ctx);
+    reportSkipping(ctx, skipsEndsOnly());
     image.setData(target_);
 }
 
-void Raycaster::reportSkipping(ProcessContext& ctx) const {
+void Raycaster::reportSkipping(ProcessContext& ctx, bool endsOnly) const {
     if (!skipping()) return;
     ctx.stats["interiorEmpty"] = occupancy_.interiorEmptyFraction();
-    ctx.stats["skipEndsOnly"] = skipsEndsOnly() ? 1.0 : 0.0;
+    ctx.stats["skipEndsOnly"] = endsOnly ? 1.0 : 0.0;
 }
 
 }  // namespace lucent

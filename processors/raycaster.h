@@ -140,8 +140,9 @@ protected:
     /// pass whose rays look for a hit (the RayTracer's RAY_SPAWN) must not: it needs the
     /// test at every brick it passes.
     bool skipsEndsOnly() const;
-    /// The statistics interiorEmpty and skipEndsOnly of this frame (when skipping).
-    void reportSkipping(ProcessContext& ctx) const;
+    /// The statistics interiorEmpty and skipEndsOnly (whether a pass of this frame skipped
+    /// at the rays' ends only) of this frame, when skipping.
+    void reportSkipping(ProcessContext& ctx, bool endsOnly) const;
     /// Makes the occupancy of the bricks for this frame's volume and transfer function
     /// (OccupancyCache: a camera move re-uses it), bound to unit 15 by setUniforms.
     void updateOccupancy(const Inputs& in);

@@ -46,9 +46,10 @@ void RayTracer::process(ProcessContext& ctx) {
     frame.clipToTexture = glm::inverse(view.textureToClip());
     frame.regions = parseIndexRegions(rt.indexRegions.get());
     int passes = 0;
+    skippedEnds_ = false;
     trace(ctx, in, frame, 0, 0, passes);
     readSampleCounter(ctx);
-    reportSkipping(ctx);
+    reportSkipping(ctx, skippedEnds_);
     ctx.stats["passes"] = passes;
     image.setData(target_);
 }
@@ -92,6 +93,7 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     const bool reflect = spawn && defines.count("SPAWN_REFLECT");
     const bool refract = spawn && defines.count("SPAWN_REFRACT");
     auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", defines});
+    if (defines.count("SKIP_ENDS")) skippedEnds_ = true;
     setUniforms(*program, in);
     frame.set(*program, rt);
     bindInputs(in);

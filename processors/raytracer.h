@@ -60,6 +60,7 @@ private:
     void trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms& frame, int generation,
                int kind, int& passes);
     std::array<Generation, 4> generations_;  // [k]: the rays written by generation k - 1
+    bool skippedEnds_ = false;  // a pass of this frame skipped at the rays' ends only
 };
 
 }  // namespace lucent

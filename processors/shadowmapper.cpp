@@ -48,9 +48,11 @@ void ShadowMapper::process(ProcessContext& ctx) {
     const glm::mat4 textureToWorld = volumeTextureToWorld(*vol);
     const LightFrame frame = makeLightFrame(light.get(), glm::dmat4(textureToWorld));
     const int res = resolution.get();
+    // A threshold of 0 blocks the light at every sample, transparent ones too: no skipping.
+    const bool skip = emptySpaceSkipping.get() && threshold.get() > 0.0f;
     const std::string key = lightToString(light.get()) + "|" + std::to_string(res) + "|" +
                             formatFloat(threshold.get()) + "|" + formatFloat(samplingRate.get()) +
-                            (emptySpaceSkipping.get() ? "|skip|" + emptySpaceMode.get() : "");
+                            (skip ? "|skip|" + emptySpaceMode.get() : "");
 
     const bool render = !depth_ || volume.hasChanged() || tf.hasChanged() || key != renderedFor_;
     if (render) {
@@ -58,8 +60,6 @@ void ShadowMapper::process(ProcessContext& ctx) {
             depth_ = std::make_shared<Texture2D>(glm::ivec2(res), GL_R32F);
             depth_->setFilter(GL_NEAREST, GL_NEAREST);
         }
-        // A threshold of 0 blocks the light at every sample, transparent ones too: no skipping.
-        const bool skip = emptySpaceSkipping.get() && threshold.get() > 0.0f;
         std::map<std::string, std::string> defines;
         if (skip) {
             defines["SKIP_EMPTY"] = "1";

@@ -35,8 +35,10 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, out int first, out int end) {
     while (first < n) {
         vec3 cell;
         if (!emptyBrick(start + dir * ((float(first) + 0.5) / float(n)), cell)) break;
-        // Every sample up to where the ray leaves the brick lies in it.
-        first = max(int(ceil(brickLeave(start, dir, cell) * float(n) - 0.5)), first + 1);
+        // Every sample up to where the ray leaves the brick lies in it. (Clamped before the
+        // conversion: a ray almost parallel to a face leaves it at a huge parameter.)
+        float leave = clamp(brickLeave(start, dir, cell) * float(n) - 0.5, 0.0, float(n));
+        first = max(int(ceil(leave)), first + 1);
     }
     first = min(first, n);  // the last brick may reach beyond the ray's last sample
     end = n;
@@ -44,6 +46,7 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, out int first, out int end) {
         vec3 cell;
         if (!emptyBrick(start + dir * ((float(end - 1) + 0.5) / float(n)), cell)) break;
         // And every sample from where it enters the brick.
-        end = max(min(int(floor(brickEnter(start, dir, cell) * float(n) - 0.5)) + 1, end - 1), first);
+        float enter = clamp(brickEnter(start, dir, cell) * float(n) - 0.5, -1.0, float(n));
+        end = max(min(int(floor(enter)) + 1, end - 1), first);
     }
 }

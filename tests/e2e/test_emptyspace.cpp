@@ -40,8 +40,9 @@ std::pair<double, double> compareSkipping(Scene& s, const char* mode = "bricks")
     return {off.find("raycaster")->stats.at("samples"), on.find("raycaster")->stats.at("samples")};
 }
 
-/// Whether the last frame's Raycaster skipped at the rays' ends only (emptySpaceMode).
+/// Whether the Raycaster, run again, skips at the rays' ends only (emptySpaceMode).
 bool skippedEndsOnly(Scene& s) {
+    s.rc->invalidate(InvalidationLevel::InvalidResult);
     EvaluationReport r = s.run();
     return r.find("raycaster")->stats.at("skipEndsOnly") != 0.0;
 }
@@ -170,6 +171,12 @@ TEST(EmptySpaceSkipping, KeepsTheRayTracersIsoSurface) {
     std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", off, on, ends);
     EXPECT_LT(on, off);
     EXPECT_LT(ends, off);
+    EXPECT_TRUE(skippedEndsOnly(s));  // the last generation's passes
+    // Without secondary rays only the hit-seeking primary pass runs: no pass skipped at the
+    // ends only.
+    rt.rt.reflectivity.set(0.0f);
+    rt.rt.transmissivity.set(0.0f);
+    EXPECT_FALSE(skippedEndsOnly(s));
 }
 
 // The light caches skip the same way: a shadow map (first hits, bisected after the march)
