@@ -13,8 +13,8 @@ namespace lucent {
 std::vector<OptionProperty::Option> shadowOptions();
 /// The Raycaster's `lighting` values (exact, distant).
 std::vector<OptionProperty::Option> lightingOptions();
-/// Where rays skip empty space (`emptySpaceMode` of the Raycaster and the ShadowVolume):
-/// auto, ends, bricks (OccupancyCache::skipEndsOnly).
+/// Where rays skip empty space (`emptySpaceMode` of the Raycaster, the ShadowVolume and the
+/// ShadowMapper): auto, ends, bricks (OccupancyCache::skipEndsOnly).
 std::vector<OptionProperty::Option> emptySpaceModeOptions();
 
 struct RaycastingProperties {

@@ -3,8 +3,6 @@
 // illumination issue: RMSE <= 1/255 at 256x256.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include "core/image/metrics.h"
 #include "core/networkxml.h"
 #include "processors/builtin.h"
