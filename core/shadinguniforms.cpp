@@ -54,6 +54,11 @@ void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial&
     program.setUniform("kd", material.kd);
     program.setUniform("ks", material.ks);
     program.setUniform("shininess", material.shininess);
+    // The material times the light, once per draw rather than at every sample: llvmpipe
+    // compiles shaders without loop-invariant code motion (shaders/lib/hoisting.glsl).
+    program.setUniform("ambientTerm", material.ka * l.ambient);
+    program.setUniform("diffuseTerm", material.kd * l.diffuse);
+    program.setUniform("specularTerm", material.ks * l.specular);
     program.setUniform("cameraOrthographic",
                        cam.projection == Camera::Projection::Orthographic ? 1 : 0);
     program.setUniform("eyePosition", cam.eye);

@@ -74,6 +74,8 @@ vec2 segmentEnd(vec2 origin, vec2 s, float lo, float hi) {
 }
 
 void main() {
+    beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
+    beginSampling();
     texel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(texel, mapSize))) return;
     e = max(errorBound, 0.0);

@@ -13,6 +13,9 @@ uniform ivec3 dims;
 uniform float packedScale;
 
 void main() {
+    beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
+    beginSampling();
+    beginGradients();
     ivec3 v = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(v, dims))) return;
     vec3 g = computeGradient((vec3(v) + 0.5) / vec3(dims));

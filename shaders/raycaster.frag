@@ -30,7 +30,9 @@
 //   SHADE_FUNCTION       extension point for plugins: a function with shadeBlinnPhong's
 //                        signature (color, world gradient, |g| in voxels, world position,
 //                        light visibility), defined before including this file
-//                        (modules/anisotropic does)
+//                        (modules/anisotropic does), with
+//     SHADE_BEGIN        optionally a function called once per ray before the loop, where
+//                        it reads its uniforms (lib/hoisting.glsl)
 #include "lib/sampling.glsl"
 #include "lib/compositing.glsl"
 
@@ -107,6 +109,10 @@ uniform float tfTexelSize;  // 1 / lookup-table resolution
 #endif
 uniform mat3 gradientToWorld;  // M^-T diag(dims): voxel-unit gradient to world space
 uniform mat4 textureToWorld;
+mat3 rayGradientToWorld = mat3(0.0);  // gradientToWorld, read once per ray (lib/hoisting.glsl)
+#if GRADIENT_PRECOMPUTED
+float rayTfTexelSize = 0.0;
+#endif
 #endif
 // Every shaded sample's view vector, once per ray (rayViewVector, set in main).
 #include "lib/rayview.glsl"
@@ -130,6 +136,7 @@ uniform mat3 directionToTexture;  // its inverse
 uniform mat4 clipToTexture;       // inverse of textureToClip
 uniform vec4 skyColor;            // ENVIRONMENT_GRADIENT: straight color straight up
 uniform float hitValue;           // isoValue (HIT_ISO) or hitThreshold
+float rayHitValue = 0.0;          // hitValue, read once (beginRay)
 uniform float reflectivity;       // r and t, r + t <= 1
 uniform float transmissivity;
 uniform float indexOutside;       // refraction index where the hit criterion is false
@@ -159,9 +166,9 @@ vec4 environment(vec3 d) {
 // The hit criterion of a sample with TF coordinate `intensity` and classified alpha `a`.
 bool acrossSurface(float intensity, float a) {
 #if HIT_ISO
-    return intensity >= hitValue;
+    return intensity >= rayHitValue;
 #else
-    return a >= hitValue;
+    return a >= rayHitValue;
 #endif
 }
 bool acrossSurfaceAt(vec3 p) {
@@ -206,8 +213,8 @@ vec3 precomputedGradient(vec4 texel, float intensity) {
 #endif
 #if GRADIENT_FROM_ALPHA
     // Chain rule: grad a(s) = a'(s) grad s, a' from the lookup table.
-    float da = (classify(transferFunction, intensity + tfTexelSize).a -
-                classify(transferFunction, intensity - tfTexelSize).a) / (2.0 * tfTexelSize);
+    float da = (classify(transferFunction, intensity + rayTfTexelSize).a -
+                classify(transferFunction, intensity - rayTfTexelSize).a) / (2.0 * rayTfTexelSize);
     g *= da;
 #endif
     return g;
@@ -240,9 +247,9 @@ vec3 shade(vec3 c, vec3 p, float s, vec3 x, vec3 g) {
     float visibility = 1.0;
 #endif
 #if COLOR_BLEEDING
-    return shadeColorBleeding(c, gradientToWorld * g, length(g), x, visibility, p);
+    return shadeColorBleeding(c, rayGradientToWorld * g, length(g), x, visibility, p);
 #else
-    return SHADE_FUNCTION(c, gradientToWorld * g, length(g), x, visibility);
+    return SHADE_FUNCTION(c, rayGradientToWorld * g, length(g), x, visibility);
 #endif
 }
 #endif
@@ -266,7 +273,7 @@ float refractionIndex(float s, bool across) {
 bool spawnSecondary(vec3 start, vec3 dir, float a, float b, float weight, bool inside) {
     vec3 pa = start + dir * a, pb = start + dir * b;
     vec3 g = gradientAt(pb, sampleIntensity(volume, pb));
-    vec3 gw = gradientToWorld * g;
+    vec3 gw = rayGradientToWorld * g;
     vec3 D = directionToWorld * dir;
     if (length(g) < ZERO_GRADIENT || length(gw) < 1e-20 || length(D) < 1e-20) return false;
     D = normalize(D);
@@ -322,7 +329,33 @@ float unitBoxExit(vec3 o, vec3 d) {
 }
 #endif
 
+// Reads the uniforms the sampling loop uses once per ray (lib/hoisting.glsl): llvmpipe would
+// read them again at every sample.
+void beginRay() {
+    beginHoisting(gl_FragCoord.x >= 0.0);
+    beginSampling();
+#if (SHADING || RAY_SPAWN) && !GRADIENT_PRECOMPUTED
+    beginGradients();
+#endif
+#if SHADING || RAY_SPAWN
+    rayGradientToWorld = hoisted(gradientToWorld);
+#if GRADIENT_PRECOMPUTED
+    rayTfTexelSize = hoisted(tfTexelSize);
+#endif
+#endif
+#if SHADING
+    beginShading();
+#ifdef SHADE_BEGIN
+    SHADE_BEGIN();  // a plugin's SHADE_FUNCTION reads its own uniforms once here
+#endif
+#endif
+#if RAY_SPAWN
+    rayHitValue = hoisted(hitValue);
+#endif
+}
+
 void main() {
+    beginRay();
     ivec2 px = ivec2(gl_FragCoord.xy);
     gl_FragDepth = 1.0;
 #if RAY_SPAWN
@@ -378,6 +411,7 @@ void main() {
     vec4 env = environment(dir);
 #endif
     int n = int(clamp(ceil(lengthVoxels * samplingRate), 1.0, float(MAX_SAMPLES)));
+    float rayErtThreshold = hoisted(ertThreshold);
     float stepVoxels = lengthVoxels / float(n);
 
     vec4 acc = vec4(0.0);
@@ -453,7 +487,7 @@ void main() {
 #if GRADIENT_CARRIES_VALUE
         // One fetch for the value and the gradient (core/gradientvolume.h).
         vec4 texel = texture(gradientVolume, p);
-        float intensity = texel.w * volumeToTF.x + volumeToTF.y;
+        float intensity = texel.w * sampleToTF.x + sampleToTF.y;
 #else
         float intensity = sampleIntensity(volume, p);
 #endif
@@ -490,7 +524,7 @@ void main() {
             c.rgb = shade(c.rgb, p, s, worldStart + worldDir * s, g);
 #endif
             compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
-            if (acc.a >= ertThreshold) {
+            if (acc.a >= rayErtThreshold) {
                 taken = i + 1;
                 break;
             }

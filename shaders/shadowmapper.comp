@@ -30,6 +30,8 @@ const int REFINE_STEPS = 8;  // bisection: the crossing to 1/256 of a step
 float alphaAt(vec3 p) { return classify(transferFunction, sampleIntensity(volume, p)).a; }
 
 void main() {
+    beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
+    beginSampling();
     ivec2 t = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(t, mapSize))) return;
     vec2 uv = (vec2(t) + 0.5) / vec2(mapSize);

@@ -17,6 +17,8 @@ layout(binding = 0, SHADOW_FORMAT) uniform writeonly image3D transmittanceImage;
 uniform ivec3 gridDims;
 
 void main() {
+    beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
+    beginSampling();
     ivec3 c = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(c, gridDims))) return;
     vec3 p = (vec3(c) + 0.5) / vec3(gridDims);

@@ -1,7 +1,9 @@
 // Gradient estimators (docs/shading-model.md), in voxel units, of the scalar field
 // GRADIENT_FIELD(t) at texture coordinate t. The includer defines GRADIENT_FIELD (default: the
-// transfer-function coordinate of `volume`) and provides `voxelStep` = 1 / dims.
+// transfer-function coordinate of `volume`) and sets the uniform `voxelStep` = 1 / dims; its
+// main calls beginGradients() once, after beginHoisting() (lib/hoisting.glsl).
 #pragma once
+#include "lib/hoisting.glsl"
 
 #define GRADIENT_FORWARD 0
 #define GRADIENT_BACKWARD 1
@@ -17,11 +19,13 @@
 #endif
 
 uniform vec3 voxelStep;
+vec3 gradientStep = vec3(0.0);  // voxelStep, read once
+void beginGradients() { gradientStep = hoisted(voxelStep); }
 
 vec3 computeGradient(vec3 t) {
-    vec3 hx = vec3(voxelStep.x, 0.0, 0.0);
-    vec3 hy = vec3(0.0, voxelStep.y, 0.0);
-    vec3 hz = vec3(0.0, 0.0, voxelStep.z);
+    vec3 hx = vec3(gradientStep.x, 0.0, 0.0);
+    vec3 hy = vec3(0.0, gradientStep.y, 0.0);
+    vec3 hz = vec3(0.0, 0.0, gradientStep.z);
 #if GRADIENT_METHOD == GRADIENT_FORWARD
     float f0 = GRADIENT_FIELD(t);
     return vec3(GRADIENT_FIELD(t + hx), GRADIENT_FIELD(t + hy), GRADIENT_FIELD(t + hz)) - f0;
@@ -58,7 +62,7 @@ vec3 computeGradient(vec3 t) {
     for (int a = 0; a < 4; ++a) {
         for (int b = 0; b < 4; ++b) {
             for (int c = 0; c < 4; ++c) {
-                float f = GRADIENT_FIELD(t + vec3(o[a], o[b], o[c]) * voxelStep);
+                float f = GRADIENT_FIELD(t + vec3(o[a], o[b], o[c]) * gradientStep);
                 g += f * vec3(d[a] * s[b] * s[c], s[a] * d[b] * s[c], s[a] * s[b] * d[c]);
             }
         }

@@ -1,12 +1,17 @@
 // Volume sampling shared by every raycaster.
 #pragma once
+#include "lib/hoisting.glsl"
 
 // Maps a sampled texture value to the transfer-function coordinate: t * s + o (see
 // core/scene.h, volumeTextureToTF).
 uniform vec2 volumeToTF;
+vec2 sampleToTF = vec2(0.0);  // volumeToTF, read once by beginSampling() (lib/hoisting.glsl)
+
+// Call once per invocation, after beginHoisting().
+void beginSampling() { sampleToTF = hoisted(volumeToTF); }
 
 float sampleIntensity(sampler3D volume, vec3 p) {
-    return texture(volume, p).r * volumeToTF.x + volumeToTF.y;
+    return texture(volume, p).r * sampleToTF.x + sampleToTF.y;
 }
 
 vec4 classify(sampler1D transferFunction, float intensity) {

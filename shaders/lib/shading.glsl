@@ -7,6 +7,7 @@
 // where it is the same along the ray (lib/rayview.glsl: primary rays, and the ray tracer's
 // reflected and refracted rays).
 #pragma once
+#include "lib/hoisting.glsl"
 
 #ifndef SHADE_AMBIENT
 #define SHADE_AMBIENT 1
@@ -28,6 +29,9 @@ uniform float ka;
 uniform float kd;
 uniform float ks;
 uniform float shininess;
+uniform vec3 ambientTerm;       // ka lightAmbient, kd lightDiffuse, ks lightSpecular:
+uniform vec3 diffuseTerm;       // the products once on the CPU (core/shadinguniforms.cpp)
+uniform vec3 specularTerm;
 uniform int cameraOrthographic;
 uniform vec3 eyePosition;
 uniform vec3 viewDirection;     // orthographic cameras: the direction rays travel
@@ -43,6 +47,35 @@ uniform float distantAttenuation; // the light's attenuation at the centre
 #endif
 
 const float ZERO_GRADIENT = 1e-6;
+
+// What the shading functions read of the uniforms above, read once per invocation by
+// beginShading() (lib/hoisting.glsl): a uniform read in the sampling loop costs every sample.
+vec3 shadeAmbient = vec3(0.0), shadeDiffuse = vec3(0.0), shadeSpecular = vec3(0.0);
+float shadeShininess = 0.0;
+vec3 shadeLight = vec3(0.0);        // lightPosition
+vec3 shadeAttenuation = vec3(0.0);  // lightAttenuation
+vec3 shadeEye = vec3(0.0);          // eyePosition
+vec3 shadeViewDirection = vec3(0.0);
+#if SHADE_DISTANT
+vec3 shadeDistantView = vec3(0.0), shadeDistantLight = vec3(0.0), shadeDistantHalf = vec3(0.0);
+float shadeDistantAttenuation = 0.0;
+#endif
+void beginShading() {
+    shadeAmbient = hoisted(ambientTerm);
+    shadeDiffuse = hoisted(diffuseTerm);
+    shadeSpecular = hoisted(specularTerm);
+    shadeShininess = hoisted(shininess);
+    shadeLight = hoisted(lightPosition);
+    shadeAttenuation = hoisted(lightAttenuation);
+    shadeEye = hoisted(eyePosition);
+    shadeViewDirection = hoisted(viewDirection);
+#if SHADE_DISTANT
+    shadeDistantView = hoisted(distantView);
+    shadeDistantLight = hoisted(distantLight);
+    shadeDistantHalf = hoisted(distantHalf);
+    shadeDistantAttenuation = hoisted(distantAttenuation);
+#endif
+}
 
 // The light's and the camera's kind: compile-time where the raycaster defines them
 // (core/shadinguniforms.h addShadingDefines), else from the uniforms.
@@ -102,27 +135,27 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
 #ifdef SHADE_VIEW_VECTOR
     s.V = SHADE_VIEW_VECTOR;  // the way back along the ray, set once per ray
 #elif SHADE_DISTANT
-    s.V = distantView;
+    s.V = shadeDistantView;
 #else
-    s.V = shadeOrthographic ? -viewDirection : normalize(eyePosition - x);
+    s.V = shadeOrthographic ? -shadeViewDirection : normalize(shadeEye - x);
 #endif
     s.N = -normalize(gradWorld);
     if (dot(s.N, s.V) < 0.0) s.N = -s.N;  // two-sided: boundaries are lit from either side
 #if SHADE_DISTANT
-    s.L = distantLight;
-    s.att = distantAttenuation * visibility;
+    s.L = shadeDistantLight;
+    s.att = shadeDistantAttenuation * visibility;
 #elif defined(SHADE_PER_RAY_LIGHT)
     s.L = rayLightValid ? rayLightVector : s.N;
     s.att = visibility;
 #else
-    vec3 toLight = shadePointLight ? lightPosition - x : lightPosition;
+    vec3 toLight = shadePointLight ? shadeLight - x : shadeLight;
     float toLightLength = length(toLight);
     s.L = toLightLength > 1e-12 ? toLight / toLightLength : s.N;  // light at the sample
     s.att = 1.0;
     if (shadePointLight) {
         float d = toLightLength;
         // Clamped as in the reference: a light with no constant term sitting on a sample.
-        s.att = 1.0 / max(lightAttenuation.x + lightAttenuation.y * d + lightAttenuation.z * d * d,
+        s.att = 1.0 / max(shadeAttenuation.x + shadeAttenuation.y * d + shadeAttenuation.z * d * d,
                           1e-12);
     }
     s.att *= visibility;
@@ -137,19 +170,19 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
                          float open) {
     vec3 color = vec3(0.0);
 #if SHADE_AMBIENT
-    color += ka * c * lightAmbient * open;
+    color += shadeAmbient * c * open;
 #endif
     if (gradLength < ZERO_GRADIENT) return color;  // no surface: ambient only
     SurfaceLight s = surfaceLight(gradWorld, x, visibility);
     vec3 N = s.N, L = s.L, V = s.V;
     float att = s.att;
 #if SHADE_DIFFUSE
-    color += att * kd * c * lightDiffuse * min(open, max(dot(N, L), 0.0));
+    color += att * shadeDiffuse * c * min(open, max(dot(N, L), 0.0));
 #endif
 #if SHADE_SPECULAR
 #if SHADE_DISTANT && !defined(SHADE_VIEW_VECTOR)
     // distantHalf is 0 where the light is opposite the viewer: N then, as per sample.
-    vec3 H = dot(distantHalf, distantHalf) > 0.0 ? distantHalf : N;
+    vec3 H = dot(shadeDistantHalf, shadeDistantHalf) > 0.0 ? shadeDistantHalf : N;
 #elif defined(SHADE_PER_RAY_LIGHT)
     vec3 H;
     if (rayHalfValid) {
@@ -162,7 +195,7 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
     vec3 h = V + L;
     vec3 H = length(h) < 1e-6 ? N : normalize(h);
 #endif
-    color += att * ks * lightSpecular * safePow(dot(N, H), shininess) * open;
+    color += att * shadeSpecular * safePow(dot(N, H), shadeShininess) * open;
 #endif
     return color;
 }

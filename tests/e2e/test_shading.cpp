@@ -87,19 +87,19 @@ TEST(ShadingTest, UnshadedNetworksCompileNoGradientCode) {
     Raycaster rc;
     // Unshaded, the only feature is empty-space skipping (on by default).
     EXPECT_EQ(rc.shaderDefines(), (std::map<std::string, std::string>{{"SKIP_EMPTY", "1"}}));
-    // The linker keeps only uniforms the code uses: voxelStep (gradients) and lightDiffuse
-    // (shading) exist exactly when shading is on.
+    // The linker keeps only uniforms the code uses: voxelStep (gradients) and diffuseTerm
+    // (shading: kd times the light's diffuse color) exist exactly when shading is on.
     auto unshaded = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
     EXPECT_EQ(unshaded->uniformLocation("voxelStep"), -1);
-    EXPECT_EQ(unshaded->uniformLocation("lightDiffuse"), -1);
+    EXPECT_EQ(unshaded->uniformLocation("diffuseTerm"), -1);
     rc.shading.set("phong");
     auto shaded = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
     EXPECT_NE(shaded->uniformLocation("voxelStep"), -1);
-    EXPECT_NE(shaded->uniformLocation("lightDiffuse"), -1);
+    EXPECT_NE(shaded->uniformLocation("diffuseTerm"), -1);
     rc.specular.set(false);
     auto noSpecular = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
-    EXPECT_EQ(noSpecular->uniformLocation("lightSpecular"), -1);
-    EXPECT_NE(shaded->uniformLocation("lightSpecular"), -1);
+    EXPECT_EQ(noSpecular->uniformLocation("specularTerm"), -1);
+    EXPECT_NE(shaded->uniformLocation("specularTerm"), -1);
     rc.gradient.set("precomputed");
     auto d = rc.shaderDefines();
     EXPECT_EQ(d.at("GRADIENT_PRECOMPUTED"), "1");

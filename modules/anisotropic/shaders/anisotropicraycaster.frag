@@ -18,4 +18,5 @@
 #include "lib/kajiyakay.glsl"
 
 #define SHADE_FUNCTION shadeAnisotropic
+#define SHADE_BEGIN beginAnisotropic
 #include "raycaster.frag"

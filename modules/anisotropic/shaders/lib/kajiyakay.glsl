@@ -15,6 +15,14 @@
 
 uniform vec3 fiberAxis;  // A, world space
 uniform float blend;     // 0: Blinn-Phong, 1: Kajiya-Kay, linear in between
+// Both read once per ray (raycaster.frag's SHADE_BEGIN, lib/hoisting.glsl), after
+// beginShading().
+vec3 rayFiberAxis = vec3(0.0);
+float rayBlend = 0.0;
+void beginAnisotropic() {
+    rayFiberAxis = hoisted(fiberAxis);
+    rayBlend = hoisted(blend);
+}
 
 const float FIBER_DEGENERATE = 1e-6;
 
@@ -31,9 +39,9 @@ vec3 anyTangent(vec3 n) {
 // The strand tangent for the unit normal n; anyTangent(n) where A is parallel to n or zero.
 vec3 fiberTangent(vec3 n) {
 #if FIBER_SOURCE == FIBER_GRADIENT_TANGENT
-    vec3 t = cross(n, fiberAxis);
+    vec3 t = cross(n, rayFiberAxis);
 #else
-    vec3 t = fiberAxis - dot(fiberAxis, n) * n;
+    vec3 t = rayFiberAxis - dot(rayFiberAxis, n) * n;
 #endif
     float len = length(t);
     return len >= FIBER_DEGENERATE ? t / len : anyTangent(n);
@@ -51,10 +59,10 @@ vec3 kajiyaKayLit(vec3 c, vec3 T, vec3 L, vec3 V) {
     float sinTV = sqrt(max(1.0 - tv * tv, 0.0));
     vec3 lit = vec3(0.0);
 #if SHADE_DIFFUSE
-    lit += kd * c * lightDiffuse * sinTL;
+    lit += shadeDiffuse * c * sinTL;
 #endif
 #if SHADE_SPECULAR
-    lit += ks * lightSpecular * safePow(sinTL * sinTV - tl * tv, shininess);
+    lit += shadeSpecular * safePow(sinTL * sinTV - tl * tv, shadeShininess);
 #endif
     return lit;
 }
@@ -64,15 +72,15 @@ vec3 kajiyaKayLit(vec3 c, vec3 T, vec3 L, vec3 V) {
 // Zero gradient: ambient only, in both models.
 vec3 shadeAnisotropic(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility) {
     vec3 phong = shadeBlinnPhong(c, gradWorld, gradLength, x, visibility);
-    if (blend <= 0.0 || gradLength < ZERO_GRADIENT) return phong;
+    if (rayBlend <= 0.0 || gradLength < ZERO_GRADIENT) return phong;
     vec3 color = vec3(0.0);
 #if SHADE_AMBIENT
-    color += ka * c * lightAmbient;
+    color += shadeAmbient * c;
 #endif
     // N, V, L and att exactly as shadeBlinnPhong derives them (docs/shading-model.md).
     SurfaceLight s = surfaceLight(gradWorld, x, visibility);
     vec3 N = s.N, L = s.L, V = s.V;
     float att = s.att;
     color += att * kajiyaKayLit(c, fiberTangent(N), L, V);
-    return mix(phong, color, blend);
+    return mix(phong, color, rayBlend);
 }
