@@ -40,6 +40,7 @@ float e = 0.0;            // the error bound, >= 0
 int stored = 0;           // layers written
 float lastT = 1.0;        // T of the last point written
 bool overflowed = false;  // a point found no layer
+int layerCount = 0;       // `layers`, read once (lib/hoisting.glsl)
 
 // Appends a control point, with compressTransmittance's two rules: a point with T = 1
 // replaces a first point with T = 1, and a last point with the T of the one before is left
@@ -50,7 +51,7 @@ void storePoint(vec2 p, bool last) {
         imageStore(points, ivec3(0, texel), vec4(p, 0.0, 0.0));
         return;
     }
-    if (stored == layers) {
+    if (stored == layerCount) {
         overflowed = true;
         return;
     }
@@ -76,11 +77,14 @@ vec2 segmentEnd(vec2 origin, vec2 s, float lo, float hi) {
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
+    beginLightSpace();
+    layerCount = hoisted(layers);
     texel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(texel, mapSize))) return;
     e = max(errorBound, 0.0);
 #if DSM_CAPTURE
-    int captureBase = (texel.y * mapSize.x + texel.x) * captureStride;
+    int captureLimit = hoisted(captureStride);
+    int captureBase = (texel.y * mapSize.x + texel.x) * captureLimit;
     uint captured = 0u;
 #endif
 
@@ -100,7 +104,7 @@ void main() {
         bool open = false;                    // the segment from the origin has a sample
         vec2 s = origin;
 #if DSM_CAPTURE
-        if (captureStride > 0) capturedSamples[captureBase] = s;
+        if (captureLimit > 0) capturedSamples[captureBase] = s;
         captured = 1u;
 #endif
         float T = 1.0;
@@ -110,7 +114,7 @@ void main() {
             if (a > 0.0) T *= pow(max(1.0 - a, 0.0), dt);
             s = vec2(s0 + float(i + 1) * h, T);
 #if DSM_CAPTURE
-            if (int(captured) < captureStride) capturedSamples[captureBase + int(captured)] = s;
+            if (int(captured) < captureLimit) capturedSamples[captureBase + int(captured)] = s;
             ++captured;
 #endif
             if (overflowed) continue;  // only the final T is still needed

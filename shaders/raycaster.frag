@@ -343,8 +343,15 @@ void beginRay() {
     rayTfTexelSize = hoisted(tfTexelSize);
 #endif
 #endif
+#ifdef SKIP_EMPTY
+    beginEmptySpace();
+#endif
 #if SHADING
     beginShading();
+    beginShadows();
+#if COLOR_BLEEDING
+    beginColorBleeding();
+#endif
 #ifdef SHADE_BEGIN
     SHADE_BEGIN();  // a plugin's SHADE_FUNCTION reads its own uniforms once here
 #endif

@@ -32,6 +32,11 @@ float alphaAt(vec3 p) { return classify(transferFunction, sampleIntensity(volume
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
+    beginLightSpace();
+#ifdef SKIP_EMPTY
+    beginEmptySpace();
+#endif
+    float alphaThreshold = hoisted(threshold);  // read once, not at every sample
     ivec2 t = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(t, mapSize))) return;
     vec2 uv = (vec2(t) + 0.5) / vec2(mapSize);
@@ -61,7 +66,7 @@ void main() {
                 continue;
             }
 #endif
-            if (alphaAt(o + s * d) >= threshold) {
+            if (alphaAt(o + s * d) >= alphaThreshold) {
                 above = s;
                 break;
             }
@@ -73,7 +78,7 @@ void main() {
             float lo = below, hi = above;
             for (int k = 0; k < REFINE_STEPS; ++k) {
                 float mid = 0.5 * (lo + hi);
-                if (alphaAt(o + mid * d) >= threshold) hi = mid;
+                if (alphaAt(o + mid * d) >= alphaThreshold) hi = mid;
                 else lo = mid;
             }
             depth = hi;

@@ -19,6 +19,10 @@ uniform ivec3 gridDims;
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
+#ifdef SKIP_EMPTY
+    beginEmptySpace();
+#endif
+    beginShadowRays();
     ivec3 c = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(c, gridDims))) return;
     vec3 p = (vec3(c) + 0.5) / vec3(gridDims);

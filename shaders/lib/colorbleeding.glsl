@@ -14,6 +14,15 @@ layout(binding = 7) uniform sampler2D colorBleedingEnvironment;
 uniform ivec3 colorBleedingGrid;     // cells per axis of the cluster-id texture
 uniform int colorBleedingWidth;      // texels per row of the environment texture
 uniform float colorBleedingStrength;
+// The three above, read once per invocation by beginColorBleeding() (lib/hoisting.glsl).
+ivec3 bleedGrid = ivec3(0);
+int bleedWidth = 0;
+float bleedStrength = 0.0;
+void beginColorBleeding() {
+    bleedGrid = hoisted(colorBleedingGrid);
+    bleedWidth = hoisted(colorBleedingWidth);
+    bleedStrength = hoisted(colorBleedingStrength);
+}
 
 vec3 rgbToYuv(vec3 c) {
     float y = dot(c, vec3(0.299, 0.587, 0.114));
@@ -29,7 +38,7 @@ vec3 yuvToRgb(vec3 yuv) {
 
 vec4 colorBleedingEnvironmentOfCell(ivec3 cell) {
     int id = int(texelFetch(colorBleedingClusters, cell, 0).r);
-    return texelFetch(colorBleedingEnvironment, ivec2(id % colorBleedingWidth, id / colorBleedingWidth), 0);
+    return texelFetch(colorBleedingEnvironment, ivec2(id % bleedWidth, id / bleedWidth), 0);
 }
 
 // (E_env, O_env) at texture position p: the cell containing p (2 lookups), or with
@@ -37,7 +46,7 @@ vec4 colorBleedingEnvironmentOfCell(ivec3 cell) {
 // llvmpipe pays for both sides of a branch on a uniform) the trilinear blend of the eight
 // cells around p (16 lookups; cell centres at (c + 0.5) / grid, clamped at the border).
 vec4 colorBleedingEnvironmentAt(vec3 p) {
-    vec3 g = vec3(colorBleedingGrid);
+    vec3 g = vec3(bleedGrid);
 #if COLOR_BLEEDING_TRILINEAR
     vec3 q = p * g - 0.5;
     ivec3 c0 = ivec3(floor(q));
@@ -47,11 +56,11 @@ vec4 colorBleedingEnvironmentAt(vec3 p) {
         ivec3 o = ivec3(k & 1, (k >> 1) & 1, k >> 2);
         vec3 w = mix(1.0 - f, f, vec3(o));
         e += w.x * w.y * w.z *
-             colorBleedingEnvironmentOfCell(clamp(c0 + o, ivec3(0), colorBleedingGrid - 1));
+             colorBleedingEnvironmentOfCell(clamp(c0 + o, ivec3(0), bleedGrid - 1));
     }
     return e;
 #else
-    return colorBleedingEnvironmentOfCell(clamp(ivec3(floor(p * g)), ivec3(0), colorBleedingGrid - 1));
+    return colorBleedingEnvironmentOfCell(clamp(ivec3(floor(p * g)), ivec3(0), bleedGrid - 1));
 #endif
 }
 
@@ -62,7 +71,7 @@ vec3 shadeColorBleeding(vec3 c, vec3 gWorld, float gLength, vec3 x, float visibi
     vec3 albedo = c;
     if (occlusion > 1e-6) {
         vec3 environmentColor = env.rgb / occlusion;  // the neighbours' mean color
-        float w = min(colorBleedingStrength * occlusion, 1.0);
+        float w = min(bleedStrength * occlusion, 1.0);
         vec3 yuv = rgbToYuv(c);
         yuv.yz = mix(yuv.yz, rgbToYuv(environmentColor).yz, w);
         albedo = max(yuvToRgb(yuv), vec3(0.0));

@@ -5,26 +5,37 @@
 // OccupancyCache::bind).
 #pragma once
 #include "lib/box.glsl"
+#include "lib/hoisting.glsl"
 
 layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 transparent
 uniform float brickSize;                           // voxels per brick edge
 
+// volumeDims, brickSize and the occupancy's last brick, read once per invocation by
+// beginEmptySpace() (after beginHoisting(); lib/hoisting.glsl).
+vec3 emptyDims = vec3(0.0);
+float emptyBrickSize = 0.0;
+vec3 emptyLastBrick = vec3(0.0);
+void beginEmptySpace() {
+    emptyDims = hoisted(volumeDims);
+    emptyBrickSize = hoisted(brickSize);
+    emptyLastBrick = vec3(hoisted(textureSize(occupancy, 0) - 1));
+}
+
 // The brick of texture position p (the brick of the voxel p lies in), and whether it is empty.
 bool emptyBrick(vec3 p, out vec3 cell) {
     // Clamped both ways: a light ray's point may lie a rounding error outside the box.
-    cell = clamp(floor(floor(p * volumeDims) / brickSize), vec3(0.0),
-                 vec3(textureSize(occupancy, 0) - 1));
+    cell = clamp(floor(floor(p * emptyDims) / emptyBrickSize), vec3(0.0), emptyLastBrick);
     return texelFetch(occupancy, ivec3(cell), 0).r == 0.0;
 }
 
 // The parameter s at which start + s dir leaves brick `cell` (texture space).
 float brickLeave(vec3 start, vec3 dir, vec3 cell) {
-    return boxExit(start, dir, cell * brickSize / volumeDims, (cell + 1.0) * brickSize / volumeDims);
+    return boxExit(start, dir, cell * emptyBrickSize / emptyDims, (cell + 1.0) * emptyBrickSize / emptyDims);
 }
 
 // And at which it enters it.
 float brickEnter(vec3 start, vec3 dir, vec3 cell) {
-    return boxEntry(start, dir, cell * brickSize / volumeDims, (cell + 1.0) * brickSize / volumeDims);
+    return boxEntry(start, dir, cell * emptyBrickSize / emptyDims, (cell + 1.0) * emptyBrickSize / emptyDims);
 }
 
 // Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / n to

@@ -1,6 +1,7 @@
 // The light's view of the volume: the GLSL twin of core/lightframe.h (keep them in step).
 // Uniforms are set by setLightFrameUniforms (core/shadinguniforms.h).
 #pragma once
+#include "lib/hoisting.glsl"
 
 uniform int lightProjection;  // 0 orthographic, 1 perspective, 2 omnidirectional
 uniform vec3 lightOrigin;
@@ -8,6 +9,21 @@ uniform vec3 lightForward;
 uniform vec3 lightRight;
 uniform vec3 lightUp;
 uniform float lightExtent;
+
+// The uniforms above, read once per invocation by beginLightSpace() (after beginHoisting();
+// lib/hoisting.glsl): shadow-map lookups run inside the sampling loop.
+int lightFrameProjection = 0;
+vec3 lightFrameOrigin = vec3(0.0), lightFrameForward = vec3(0.0);
+vec3 lightFrameRight = vec3(0.0), lightFrameUp = vec3(0.0);
+float lightFrameExtent = 0.0;
+void beginLightSpace() {
+    lightFrameProjection = hoisted(lightProjection);
+    lightFrameOrigin = hoisted(lightOrigin);
+    lightFrameForward = hoisted(lightForward);
+    lightFrameRight = hoisted(lightRight);
+    lightFrameUp = hoisted(lightUp);
+    lightFrameExtent = hoisted(lightExtent);
+}
 
 float signNotZero(float v) { return v < 0.0 ? -1.0 : 1.0; }
 
@@ -33,19 +49,19 @@ vec3 octahedralDecode(vec2 uv) {
 
 // (u, v, depth) of world point x; false outside the map.
 bool lightProject(vec3 x, out vec3 uvd) {
-    vec3 d = x - lightOrigin;
-    if (lightProjection == 0) {
-        uvd = vec3(dot(d, lightRight) / (2.0 * lightExtent) + 0.5,
-                   dot(d, lightUp) / (2.0 * lightExtent) + 0.5, dot(d, lightForward));
-    } else if (lightProjection == 1) {
-        float z = dot(d, lightForward);
+    vec3 d = x - lightFrameOrigin;
+    if (lightFrameProjection == 0) {
+        uvd = vec3(dot(d, lightFrameRight) / (2.0 * lightFrameExtent) + 0.5,
+                   dot(d, lightFrameUp) / (2.0 * lightFrameExtent) + 0.5, dot(d, lightFrameForward));
+    } else if (lightFrameProjection == 1) {
+        float z = dot(d, lightFrameForward);
         if (!(z > 0.0)) return false;
-        uvd = vec3(dot(d, lightRight) / (z * lightExtent) * 0.5 + 0.5,
-                   dot(d, lightUp) / (z * lightExtent) * 0.5 + 0.5, length(d));
+        uvd = vec3(dot(d, lightFrameRight) / (z * lightFrameExtent) * 0.5 + 0.5,
+                   dot(d, lightFrameUp) / (z * lightFrameExtent) * 0.5 + 0.5, length(d));
     } else {
         float len = length(d);
-        vec3 n = len > 0.0 ? d / len : lightForward;
-        uvd = vec3(octahedralEncode(vec3(dot(n, lightRight), dot(n, lightUp), dot(n, lightForward))),
+        vec3 n = len > 0.0 ? d / len : lightFrameForward;
+        uvd = vec3(octahedralEncode(vec3(dot(n, lightFrameRight), dot(n, lightFrameUp), dot(n, lightFrameForward))),
                    len);
         return true;
     }
@@ -55,15 +71,15 @@ bool lightProject(vec3 x, out vec3 uvd) {
 // The ray of map coordinate uv: origin o, unit direction d (world space).
 void lightRay(vec2 uv, out vec3 o, out vec3 d) {
     vec2 p = uv * 2.0 - 1.0;
-    if (lightProjection == 0) {
-        o = lightOrigin + lightRight * (p.x * lightExtent) + lightUp * (p.y * lightExtent);
-        d = lightForward;
-    } else if (lightProjection == 1) {
-        o = lightOrigin;
-        d = normalize(lightForward + lightRight * (p.x * lightExtent) + lightUp * (p.y * lightExtent));
+    if (lightFrameProjection == 0) {
+        o = lightFrameOrigin + lightFrameRight * (p.x * lightFrameExtent) + lightFrameUp * (p.y * lightFrameExtent);
+        d = lightFrameForward;
+    } else if (lightFrameProjection == 1) {
+        o = lightFrameOrigin;
+        d = normalize(lightFrameForward + lightFrameRight * (p.x * lightFrameExtent) + lightFrameUp * (p.y * lightFrameExtent));
     } else {
         vec3 n = octahedralDecode(uv);
-        o = lightOrigin;
-        d = n.x * lightRight + n.y * lightUp + n.z * lightForward;
+        o = lightFrameOrigin;
+        d = n.x * lightFrameRight + n.y * lightFrameUp + n.z * lightFrameForward;
     }
 }

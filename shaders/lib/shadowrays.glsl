@@ -4,12 +4,28 @@
 // Uniforms are set by setShadowRayUniforms (core/shadinguniforms.h).
 #pragma once
 #include "lib/box.glsl"
+#include "lib/hoisting.glsl"
 
 uniform int shadowLightIsPoint;  // 1: shadowLight is a position, 0: a direction to the light
 uniform vec3 shadowLight;        // texture space
 uniform float shadowRate;        // samples per voxel length along the shadow ray
 uniform float shadowThreshold;   // opaque rays: the opacity that blocks the light
 uniform float shadowBias;        // voxel lengths between the sample and the ray's start
+
+// The uniforms above and volumeDims, read once per invocation by beginShadowRays() (after
+// beginHoisting(); lib/hoisting.glsl): shadow rays run inside the sampling loop.
+bool shadowFromPoint = false;
+vec3 shadowLightAt = vec3(0.0);
+float shadowRayRate = 0.0, shadowRayThreshold = 0.0, shadowRayBias = 0.0;
+vec3 shadowDims = vec3(0.0);
+void beginShadowRays() {
+    shadowFromPoint = hoisted(shadowLightIsPoint) != 0;
+    shadowLightAt = hoisted(shadowLight);
+    shadowRayRate = hoisted(shadowRate);
+    shadowRayThreshold = hoisted(shadowThreshold);
+    shadowRayBias = hoisted(shadowBias);
+    shadowDims = hoisted(volumeDims);
+}
 
 #ifndef SKIP_ENDS
 #define SKIP_ENDS 0
@@ -22,7 +38,7 @@ const float SHADOW_MIN_TRANSMITTANCE = 1e-4;
 // The unit-voxel direction u (|u * volumeDims| = 1) of the texture-space vector v toward the
 // light, and v's length in voxel lengths. False (u = 0) where v has no direction.
 bool shadowDirection(vec3 v, out vec3 u, out float vLen) {
-    vLen = length(v * volumeDims);
+    vLen = length(v * shadowDims);
     bool some = vLen > 1e-12;
     u = some ? v / vLen : vec3(0.0);
     return some;
@@ -35,14 +51,14 @@ bool shadowRay(vec3 p, out vec3 start, out vec3 u, out float lengthVoxels) {
     start = p;
     u = vec3(0.0);
     lengthVoxels = 0.0;
-    vec3 v = shadowLightIsPoint != 0 ? shadowLight - p : shadowLight;
+    vec3 v = shadowFromPoint ? shadowLightAt - p : shadowLightAt;
     float vLen;
     if (!shadowDirection(v, u, vLen)) return false;  // the light sits on the sample
-    float toLight = shadowLightIsPoint != 0 ? vLen : 1e30;
-    if (shadowBias >= toLight) return false;
-    start = p + u * shadowBias;
+    float toLight = shadowFromPoint ? vLen : 1e30;
+    if (shadowRayBias >= toLight) return false;
+    start = p + u * shadowRayBias;
     if (any(lessThan(start, vec3(0.0))) || any(greaterThan(start, vec3(1.0)))) return false;
-    lengthVoxels = min(boxExit(start, u, vec3(0.0), vec3(1.0)), toLight - shadowBias);
+    lengthVoxels = min(boxExit(start, u, vec3(0.0), vec3(1.0)), toLight - shadowRayBias);
     return lengthVoxels > 0.0;
 }
 
@@ -52,7 +68,7 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     vec3 o, u;
     float len;
     if (!shadowRay(p, o, u, len)) return 1.0;
-    int n = int(clamp(ceil(len * shadowRate), 1.0, float(MAX_SHADOW_SAMPLES)));
+    int n = int(clamp(ceil(len * shadowRayRate), 1.0, float(MAX_SHADOW_SAMPLES)));
     float dt = len / float(n);
     float T = 1.0;
     int first = 0, end = n;
@@ -60,7 +76,7 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     // Transparent bricks dim nothing and block nothing (unless a threshold of 0 makes every
     // sample block): the ray jumps over them on its own sample grid, as the primary rays do,
     // at its ends only where they do (SKIP_ENDS: raycaster.frag).
-    bool skip = !opaque || shadowThreshold > 0.0;
+    bool skip = !opaque || shadowRayThreshold > 0.0;
 #if SKIP_ENDS
     if (skip) skipEmptyEnds(o, u * len, n, first, end);
 #endif
@@ -76,7 +92,7 @@ float shadowRayVisibility(vec3 p, bool opaque) {
 #endif
         float a = classify(transferFunction, sampleIntensity(volume, q)).a;
         if (opaque) {
-            if (a >= shadowThreshold) return 0.0;
+            if (a >= shadowRayThreshold) return 0.0;
         } else if (a > 0.0) {
             T *= pow(max(1.0 - a, 0.0), dt);
             if (T < SHADOW_MIN_TRANSMITTANCE) break;

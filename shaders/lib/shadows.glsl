@@ -6,6 +6,7 @@
 // Needs lib/sampling.glsl, `volume`, `transferFunction`, `volumeDims` and, for the map
 // techniques, `textureToWorld`.
 #pragma once
+#include "lib/hoisting.glsl"
 
 #define SHADOW_NONE 0
 #define SHADOW_OPAQUE_RAYS 1
@@ -24,17 +25,20 @@
 
 #if SHADOW_MODE == SHADOW_MAP || SHADOW_MODE == SHADOW_DEEP_MAP
 #include "lib/lightspace.glsl"
+mat4 shadowTextureToWorld = mat4(0.0);  // textureToWorld, read once (beginShadows)
 #endif
 
 #if SHADOW_MODE == SHADOW_MAP
 layout(binding = 5) uniform sampler2D shadowMapDepth;
 uniform int shadowFilterRadius;  // percentage-closer filter over (2r + 1)^2 texels
+int shadowMapRadius = 0;         // shadowFilterRadius and the map's size, read once (beginShadows)
+ivec2 shadowMapSize = ivec2(0);
 
 // Percentage-closer filtering of the map at (u, v, depth) uvd, inside the map.
 float shadowMapLookup(vec3 uvd) {
-    ivec2 size = textureSize(shadowMapDepth, 0);
+    ivec2 size = shadowMapSize;
     ivec2 c = clamp(ivec2(floor(uvd.xy * vec2(size))), ivec2(0), size - 1);
-    int r = shadowFilterRadius;
+    int r = shadowMapRadius;
     float lit = 0.0;
     for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x) {
@@ -47,7 +51,7 @@ float shadowMapLookup(vec3 uvd) {
 
 float shadowMapVisibility(vec3 start) {
     vec3 uvd;
-    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+    if (!lightProject((shadowTextureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
     return shadowMapLookup(uvd);
 }
 #endif
@@ -55,6 +59,8 @@ float shadowMapVisibility(vec3 start) {
 #if SHADOW_MODE == SHADOW_DEEP_MAP
 layout(binding = 5) uniform sampler3D deepShadowPoints;  // RG32F (depth, T) at (layer, x, y)
 uniform int deepShadowLayers;
+int deepLayers = 0;            // deepShadowLayers and the map's size, read once (beginShadows)
+ivec2 deepMapSize = ivec2(0);
 // 1: bilinear between four texels, 0: the nearest texel. A compile-time switch: llvmpipe paid
 // about 30% of the frame for the unused bilinear code behind a uniform branch (notes.md).
 #ifndef DEEP_SHADOW_BILINEAR
@@ -68,7 +74,7 @@ uniform int deepShadowLayers;
 float deepShadowTexel(ivec2 t, float d) {
     vec2 a = texelFetch(deepShadowPoints, ivec3(0, t), 0).rg;
     if (a.x >= d) return 1.0;  // before the first point, or a ray that missed the volume
-    int lo = 0, hi = deepShadowLayers;  // depth[lo] < d <= depth[hi] (hi = layers: none)
+    int lo = 0, hi = deepLayers;  // depth[lo] < d <= depth[hi] (hi = layers: none)
     vec2 b = a;
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
@@ -81,7 +87,7 @@ float deepShadowTexel(ivec2 t, float d) {
             a = cp;
         }
     }
-    if (hi == deepShadowLayers) return a.y;
+    if (hi == deepLayers) return a.y;
     float span = b.x - a.x;
     return span > 0.0 ? mix(a.y, b.y, clamp((d - a.x) / span, 0.0, 1.0)) : b.y;
 }
@@ -89,7 +95,7 @@ float deepShadowTexel(ivec2 t, float d) {
 // Bilinear between the four texels around (u, v) (each evaluated at the depth), or the
 // nearest texel; uvd inside the map.
 float deepShadowLookup(vec3 uvd) {
-    ivec2 size = textureSize(deepShadowPoints, 0).yz;
+    ivec2 size = deepMapSize;
 #if !DEEP_SHADOW_BILINEAR
     return deepShadowTexel(clamp(ivec2(uvd.xy * vec2(size)), ivec2(0), size - 1), uvd.z);
 #else
@@ -105,7 +111,7 @@ float deepShadowLookup(vec3 uvd) {
 
 float deepShadowVisibility(vec3 start) {
     vec3 uvd;
-    if (!lightProject((textureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
+    if (!lightProject((shadowTextureToWorld * vec4(start, 1.0)).xyz, uvd)) return 1.0;
     return deepShadowLookup(uvd);
 }
 #endif
@@ -159,7 +165,29 @@ layout(binding = 5) uniform sampler3D shadowVolumeTransmittance;
 // Voxel lengths the lookup moves on towards the light beyond the bias: max(0, cell - bias),
 // cell the grid's largest cell extent in voxels (set by the Raycaster; docs/shadows.md).
 uniform float shadowVolumeOffset;
+float shadowVolumeReach = 0.0;  // shadowVolumeOffset, read once (beginShadows)
 #endif
+
+// Reads the uniforms of the light's visibility once per invocation (lib/hoisting.glsl), after
+// beginHoisting(): every shaded sample asks for it.
+void beginShadows() {
+#if SHADOW_MODE != SHADOW_NONE
+    beginShadowRays();
+#endif
+#if SHADOW_MODE == SHADOW_MAP || SHADOW_MODE == SHADOW_DEEP_MAP
+    beginLightSpace();
+    shadowTextureToWorld = hoisted(textureToWorld);
+#endif
+#if SHADOW_MODE == SHADOW_MAP
+    shadowMapRadius = hoisted(shadowFilterRadius);
+    shadowMapSize = hoisted(ivec3(textureSize(shadowMapDepth, 0), 0)).xy;
+#elif SHADOW_MODE == SHADOW_DEEP_MAP
+    deepLayers = hoisted(deepShadowLayers);
+    deepMapSize = hoisted(textureSize(deepShadowPoints, 0)).yz;
+#elif SHADOW_MODE == SHADOW_VOLUME
+    shadowVolumeReach = hoisted(shadowVolumeOffset);
+#endif
+}
 
 float lightVisibility(vec3 p) {
 #if SHADOW_MODE == SHADOW_NONE
@@ -179,7 +207,7 @@ float lightVisibility(vec3 p) {
 #else
     // Trilinear interpolation reaches one cell around the lookup: moved on by shadowVolumeOffset,
     // it does not blend the transmittance inside the surface's own material into it.
-    vec3 q = start + u * min(shadowVolumeOffset, len);
+    vec3 q = start + u * min(shadowVolumeReach, len);
     return clamp(texture(shadowVolumeTransmittance, q).r, 0.0, 1.0);
 #endif
 #endif
