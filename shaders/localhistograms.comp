@@ -6,6 +6,8 @@
 // HISTOGRAM_BINS: 2^b (2..64).
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
+#include "lib/hoisting.glsl"
+
 layout(binding = 2) uniform sampler3D volume;
 uniform vec2 volumeToTF;   // texel to transfer-function coordinate (lib/sampling.glsl)
 uniform ivec3 volumeDims;
@@ -19,16 +21,21 @@ layout(std430, binding = 1) writeonly buffer Histograms { uint packedBins[]; };
 void main() {
     ivec3 c = ivec3(gl_GlobalInvocationID) + ivec3(0, 0, zOffset);
     if (any(greaterThanEqual(c, gridDims))) return;
+    // The uniforms the neighbourhood loop reads, once (lib/hoisting.glsl).
+    beginHoisting(gl_NumWorkGroups.x > 0u);
+    vec2 toTF = hoisted(volumeToTF);
+    ivec3 dims = hoisted(volumeDims);
+    int count = hoisted(offsetCount);
     // The voxel containing the cell centre: floor((c + 0.5) / grid * dims), in integers.
     ivec3 x = clamp(((2 * c + 1) * volumeDims) / (2 * gridDims), ivec3(0), volumeDims - 1);
     float h[HISTOGRAM_BINS];
     for (int b = 0; b < HISTOGRAM_BINS; ++b) h[b] = 0.0;
     float total = 0.0;
-    for (int i = 0; i < offsetCount; ++i) {
+    for (int i = 0; i < count; ++i) {
         vec4 o = offsets[i];
         ivec3 y = x + ivec3(o.xyz);
-        if (any(lessThan(y, ivec3(0))) || any(greaterThanEqual(y, volumeDims))) continue;
-        float s = texelFetch(volume, y, 0).r * volumeToTF.x + volumeToTF.y;
+        if (any(lessThan(y, ivec3(0))) || any(greaterThanEqual(y, dims))) continue;
+        float s = texelFetch(volume, y, 0).r * toTF.x + toTF.y;
         int bin = min(int(clamp(s, 0.0, 1.0) * float(HISTOGRAM_BINS)), HISTOGRAM_BINS - 1);
         h[bin] += o.w;
         total += o.w;

@@ -4,6 +4,8 @@
 // HISTOGRAM_BINS: 2^b (2..64).
 layout(local_size_x = 64) in;
 
+#include "lib/hoisting.glsl"
+
 uniform uint pointCount;
 uniform int centreCount;
 
@@ -15,11 +17,13 @@ void main() {
     // Two-dimensional dispatch: more than 65535 groups of points.
     uint p = gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * 64u;
     if (p >= pointCount) return;
+    beginHoisting(gl_NumWorkGroups.x > 0u);
+    int centres_ = hoisted(centreCount);  // read once, not at every centre (lib/hoisting.glsl)
     float x[HISTOGRAM_BINS];
     for (int b = 0; b < HISTOGRAM_BINS; ++b) x[b] = points[p * uint(HISTOGRAM_BINS) + uint(b)];
     float best = 3.4e38;
     uint bestIndex = 0u;
-    for (int c = 0; c < centreCount; ++c) {
+    for (int c = 0; c < centres_; ++c) {
         uint base = uint(c) * uint(HISTOGRAM_BINS);
         float d = 0.0;
         for (int b = 0; b < HISTOGRAM_BINS && d < best; ++b) {

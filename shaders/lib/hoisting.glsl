@@ -10,8 +10,11 @@
 // A shader calls beginHoisting(c) first, with a condition that is true at run time but not
 // known to the compiler (fragment shaders: gl_FragCoord.x >= 0.0; compute shaders:
 // gl_NumWorkGroups.x > 0u), then the begin functions of the libraries it uses
-// (beginSampling, beginGradients, beginShading, ...). Before that, hoisted values are 0: a
-// missing call shows as a black or transparent image, never as a subtly wrong one.
+// (beginSampling, beginGradients, beginShading, ...). Until then a library's copies are 0,
+// and a missing call renders wrongly: black or transparent where the sampling's copies are
+// missing, ambient only without the gradients', unshadowed without the shadows', undefined
+// without the color bleeding's or the empty space's. The reference tests of the core's
+// shaders catch each of these.
 #pragma once
 
 float hoistingOne = 0.0;

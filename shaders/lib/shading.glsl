@@ -21,9 +21,9 @@
 
 uniform int lightType;          // 0 point, 1 directional
 uniform vec3 lightPosition;     // world position, or direction towards the light
-uniform vec3 lightAmbient;
-uniform vec3 lightDiffuse;
-uniform vec3 lightSpecular;
+uniform vec3 lightAmbient;      // the light's colors and the material's reflectances, set
+uniform vec3 lightDiffuse;      // for shaders that want them apart; the shading functions
+uniform vec3 lightSpecular;     // here read their products (ambientTerm ...) instead
 uniform vec3 lightAttenuation;  // constant, linear, quadratic
 uniform float ka;
 uniform float kd;

@@ -96,6 +96,9 @@ TEST(ShadingTest, UnshadedNetworksCompileNoGradientCode) {
     auto shaded = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
     EXPECT_NE(shaded->uniformLocation("voxelStep"), -1);
     EXPECT_NE(shaded->uniformLocation("diffuseTerm"), -1);
+    // The samples read ka lightAmbient etc. multiplied on the CPU, not the factors.
+    EXPECT_EQ(shaded->uniformLocation("lightDiffuse"), -1);
+    EXPECT_EQ(shaded->uniformLocation("kd"), -1);
     rc.specular.set(false);
     auto noSpecular = shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()});
     EXPECT_EQ(noSpecular->uniformLocation("specularTerm"), -1);
