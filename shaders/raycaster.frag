@@ -479,7 +479,7 @@ void main() {
             if (emptyBrick(p, cell)) {
                 // Every sample up to where the ray leaves the brick is transparent: go on
                 // with the first sample beyond, on the same sample grid.
-                int last = max(int(ceil(brickLeave(start, dir, cell) * float(n) - 0.5)) - 1, i);
+                int last = lastSampleInBrick(brickLeave(start, dir, cell) * float(n), i, n);
 #if RAY_SPAWN
                 if (!spawned) previous = (float(last) + 0.5) / float(n);
 #endif

@@ -60,7 +60,7 @@ void main() {
             vec3 cell;
             if (emptyBrick(o + s * d, cell)) {
                 // Every sample up to where the ray leaves the brick is below the threshold.
-                int last = max(int(ceil((brickLeave(o, d, cell) - s0) / ds - 0.5)) - 1, i);
+                int last = lastSampleInBrick((brickLeave(o, d, cell) - s0) / ds, i, n);
                 below = s0 + (float(last) + 0.5) * ds;
                 i = last;
                 continue;

@@ -38,6 +38,14 @@ float brickEnter(vec3 start, vec3 dir, vec3 cell) {
     return boxEntry(start, dir, cell * emptyBrickSize / emptyDims, (cell + 1.0) * emptyBrickSize / emptyDims);
 }
 
+// The last sample inside a brick, for a ray whose sample k sits at k + 0.5 in sample units
+// and leaves the brick at `leave` (same units): at least i, the sample found in the brick, and
+// at most n - 1. Clamped before the conversion to int: a ray almost parallel to a face leaves
+// it at a huge parameter. Every brick jump (the rays' loops, skipEmptyEnds) goes through here.
+int lastSampleInBrick(float leave, int i, int n) {
+    return max(int(ceil(clamp(leave - 0.5, 0.0, float(n)))) - 1, i);
+}
+
 // Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / n to
 // those from the first to the last sample in an occupied brick (first = end: none): the empty
 // bricks at both ends, jumped over brick by brick from either end of the ray.
@@ -46,10 +54,8 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, out int first, out int end) {
     while (first < n) {
         vec3 cell;
         if (!emptyBrick(start + dir * ((float(first) + 0.5) / float(n)), cell)) break;
-        // Every sample up to where the ray leaves the brick lies in it. (Clamped before the
-        // conversion: a ray almost parallel to a face leaves it at a huge parameter.)
-        float leave = clamp(brickLeave(start, dir, cell) * float(n) - 0.5, 0.0, float(n));
-        first = max(int(ceil(leave)), first + 1);
+        // Every sample up to where the ray leaves the brick lies in it.
+        first = lastSampleInBrick(brickLeave(start, dir, cell) * float(n), first, n) + 1;
     }
     first = min(first, n);  // the last brick may reach beyond the ray's last sample
     end = n;

@@ -86,7 +86,7 @@ float shadowRayVisibility(vec3 p, bool opaque) {
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
         vec3 cell;
         if (skip && emptyBrick(q, cell)) {
-            i = max(int(ceil(brickLeave(o, u, cell) / dt - 0.5)) - 1, i);
+            i = lastSampleInBrick(brickLeave(o, u, cell) / dt, i, n);
             continue;
         }
 #endif
