@@ -38,7 +38,13 @@ void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 di
 
 void addShadingDefines(std::map<std::string, std::string>& defines, const Light& light,
                        const Camera& camera) {
-    defines["LIGHT_DIRECTIONAL"] = light.type == Light::Type::Directional ? "1" : "0";
+    const bool directional = light.type == Light::Type::Directional;
+    defines["LIGHT_DIRECTIONAL"] = directional ? "1" : "0";
+    // A directional light without a direction lights every sample along its own normal, as in
+    // the reference (decided here in double, as the reference decides): only a light with a
+    // direction has one light and half vector per ray (lib/shading.glsl SHADE_PER_RAY_LIGHT).
+    if (directional && glm::length(glm::dvec3(light.position)) < kReferenceTinyLength)
+        defines["LIGHT_NO_DIRECTION"] = "1";
     defines["CAMERA_ORTHOGRAPHIC"] = camera.projection == Camera::Projection::Orthographic ? "1" : "0";
 }
 

@@ -92,25 +92,27 @@ const bool shadeOrthographic = CAMERA_ORTHOGRAPHIC != 0;
 
 // A directional light seen along a ray of one view vector (SHADE_VIEW_VECTOR): L and H are
 // the same for every sample of the ray. beginShadingRay(), once the ray's view vector is set,
-// computes them; where they degenerate (a zero light direction, V + L = 0) the samples fall
-// back to their normal as surfaceLight does. A shader that defines SHADE_VIEW_VECTOR must
-// call beginShadingRay() for every ray before shading (raycaster.frag does).
+// computes them; where V + L = 0 the samples take their normal as H, as surfaceLight does.
+// A light without a direction (LIGHT_NO_DIRECTION, core/shadinguniforms.cpp) lights each
+// sample along its own normal: the per-sample path. A shader that defines
+// SHADE_VIEW_VECTOR must call beginShadingRay() for every ray before shading (raycaster.frag
+// does).
+#ifndef LIGHT_NO_DIRECTION
+#define LIGHT_NO_DIRECTION 0
+#endif
 #if defined(SHADE_VIEW_VECTOR) && defined(LIGHT_DIRECTIONAL) && !SHADE_DISTANT
-#if LIGHT_DIRECTIONAL
+#if LIGHT_DIRECTIONAL && !LIGHT_NO_DIRECTION
 #define SHADE_PER_RAY_LIGHT 1
 #endif
 #endif
 #ifdef SHADE_PER_RAY_LIGHT
 vec3 rayLightVector = vec3(0.0, 0.0, 1.0);
-bool rayLightValid = false;
 vec3 rayHalfVector = vec3(0.0, 0.0, 1.0);
 bool rayHalfValid = false;
 void beginShadingRay() {
-    float len = length(lightPosition);
-    rayLightValid = len > 1e-12;
-    rayLightVector = rayLightValid ? lightPosition / len : vec3(0.0, 0.0, 1.0);
+    rayLightVector = lightPosition / length(lightPosition);  // not 0: LIGHT_NO_DIRECTION
     vec3 h = SHADE_VIEW_VECTOR + rayLightVector;
-    rayHalfValid = rayLightValid && !(length(h) < 1e-6);
+    rayHalfValid = !(length(h) < 1e-6);
     rayHalfVector = rayHalfValid ? normalize(h) : vec3(0.0, 0.0, 1.0);
 }
 #else
@@ -145,7 +147,7 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
     s.L = shadeDistantLight;
     s.att = shadeDistantAttenuation * visibility;
 #elif defined(SHADE_PER_RAY_LIGHT)
-    s.L = rayLightValid ? rayLightVector : s.N;
+    s.L = rayLightVector;
     s.att = visibility;
 #else
     vec3 toLight = shadePointLight ? shadeLight - x : shadeLight;
@@ -184,13 +186,8 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
     // distantHalf is 0 where the light is opposite the viewer: N then, as per sample.
     vec3 H = dot(shadeDistantHalf, shadeDistantHalf) > 0.0 ? shadeDistantHalf : N;
 #elif defined(SHADE_PER_RAY_LIGHT)
-    vec3 H;
-    if (rayHalfValid) {
-        H = rayHalfVector;
-    } else {  // as below, per sample: L may be the sample's own normal
-        vec3 h = V + L;
-        H = length(h) < 1e-6 ? N : normalize(h);
-    }
+    // V + L is the ray's own: where it vanishes, every sample takes N, as below.
+    vec3 H = rayHalfValid ? rayHalfVector : N;
 #else
     vec3 h = V + L;
     vec3 H = length(h) < 1e-6 ? N : normalize(h);

@@ -383,3 +383,37 @@ TEST(ShadingTest, DistantLightingIsExactForDistantLightAndViewerAndBoundedOtherw
     EXPECT_GT(distant.rmse, exactError);
     EXPECT_LT(distant.rmse, 0.03);
 }
+
+// A directional light too short to have a direction (|d| < 1e-12; the property only refuses
+// exactly 0) lights every sample along its own normal, as the reference does. It is decided on
+// the CPU (LIGHT_NO_DIRECTION), so that a light with a direction gets one light and half
+// vector per ray without a per-sample fallback. Without the define the shader would light
+// along (1, 0, 0).
+TEST(ShadingTest, DirectionalLightWithoutDirectionLightsAlongTheNormal) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set("sphere");
+    src->size.set(32);
+    SideBySide s(std::move(src));
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
+    s.rc->shading.set("phong");
+    s.eep->camera.fromString("eye=1.2 1.6 2.4;center=0 0 0;up=0 1 0;fovy=40");
+    s.rc->light.fromString("type=directional;position=1 0 0;ambient=0.2 0.2 0.2;"
+                           "diffuse=0.7 0.7 0.7;specular=0.5 0.5 0.5");
+    EXPECT_EQ(s.rc->shaderDefines().count("LIGHT_NO_DIRECTION"), 0u);
+    s.configureGpu();
+    s.run();
+    const Image alongX = s.gpu->image;
+    const double alongXError = compareImages(alongX, s.cpu->image).rmse;
+    s.rc->light.fromString("type=directional;position=1e-13 0 0;ambient=0.2 0.2 0.2;"
+                           "diffuse=0.7 0.7 0.7;specular=0.5 0.5 0.5");
+    EXPECT_EQ(s.rc->shaderDefines().count("LIGHT_NO_DIRECTION"), 1u);
+    s.configureGpu();
+    s.run();
+    const ImageMetrics m = compareImages(s.gpu->image, s.cpu->image);
+    std::printf("  no direction: rmse against the reference %.3g (along x %.3g), against along x %.3g\n",
+                m.rmse, alongXError, compareImages(s.gpu->image, alongX).rmse);
+    EXPECT_EQ(m.nanPixels, 0u);
+    EXPECT_GT(compareImages(s.gpu->image, alongX).rmse, 0.02) << "lit along the normal, not along x";
+    EXPECT_LT(m.rmse, 3.0 * alongXError + 1e-4);
+}
