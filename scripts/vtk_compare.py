@@ -10,8 +10,9 @@ Run it with Debian's python3-vtk9 under Xvfb (VTK's render window needs an X dis
     xvfb-run -a -s "-screen 0 1024x1024x24" /usr/bin/python3 scripts/vtk_compare.py
 
 Modes: unshaded DVR and Blinn-Phong DVR (Lucent with central differences per sample, and
-with precomputed gradients as VTK's precomputed normals; then with VTK's own approximations too:
-8-bit normals, light and viewer at infinity). Shadows: VTK 9.1 (Debian 12) has no volumetric
+with precomputed gradients as VTK's precomputed normals, in float16 and in 8 bits as VTK's
+quantised ones, both lit exactly; then with VTK's own approximations too: 8-bit normals,
+light and viewer at infinity). Shadows: VTK 9.1 (Debian 12) has no volumetric
 shadows, so that row quotes the frame time of Lucent's cached shadow volume alone.
 Rounds alternate a VTK frame of every mode with a Lucent bench of every mode, so both see
 the same load; medians are taken over the rounds.
@@ -196,7 +197,8 @@ def main():
         print(f"{mode}: " + cmp.stdout.strip().replace("\n", "; "), file=sys.stderr)
 
     vtk_ms = {"unshaded": [], "phong": []}
-    lucent_ms = {"unshaded": [], "phong": [], "precomputed": [], "approximated": [], "shadowVolume": []}
+    lucent_ms = {"unshaded": [], "phong": [], "precomputed": [], "quantised": [], "approximated": [],
+                 "shadowVolume": []}
     renderer = ""
     for r in range(a.rounds):
         for mode, shaded in (("unshaded", False), ("phong", True)):
@@ -209,8 +211,9 @@ def main():
         # distant): the first is the exact shader, the last VTK's approximations.
         pre, _ = lucent_bench(a.lucent, a.size, PRECOMPUTED, "gradients.format=float16,unorm8",
                               "raycaster.lighting=exact,distant")
-        pre_ms, approx_ms = pre[0], pre[3]
+        pre_ms, quantised_ms, approx_ms = pre[0], pre[2], pre[3]
         lucent_ms["precomputed"].append(pre_ms)
+        lucent_ms["quantised"].append(quantised_ms)
         lucent_ms["approximated"].append(approx_ms)
         (sv_ms,), _ = lucent_bench(a.lucent, a.size, SHADOWED, "raycaster.shadows=shadowVolume")
         lucent_ms["shadowVolume"].append(sv_ms)
@@ -225,6 +228,8 @@ def main():
         ("Blinn-Phong DVR, central differences per sample", med["phong"], lmed["phong"]),
         ("Blinn-Phong DVR, precomputed gradients (VTK: precomputed normals)", med["phong"],
          lmed["precomputed"]),
+        ("Blinn-Phong DVR, 8-bit precomputed gradients as VTK's quantised normals, exact lighting "
+         "(`gradients.format=unorm8`)", med["phong"], lmed["quantised"]),
         ("Blinn-Phong DVR with VTK's approximations: 8-bit precomputed normals, light and viewer "
          "at infinity (`gradients.format=unorm8`, `raycaster.lighting=distant`)", med["phong"],
          lmed["approximated"]),
