@@ -22,11 +22,11 @@ class Volume;
 /// so its value lies in the brick's range (voxels as the GPU texture holds them: non-finite
 /// float voxels count as 0).
 struct BrickRanges {
-    int brickSize = 8;
+    int brickSize = 4;
     glm::ivec3 bricks{0};               // ceil(dims / brickSize)
     std::vector<glm::vec2> range;       // (min, max) TF coordinate, x fastest
 };
-BrickRanges computeBrickRanges(const Volume& volume, int brickSize = 8);
+BrickRanges computeBrickRanges(const Volume& volume, int brickSize = 4);
 
 /// Per brick 1 where the transfer function's lookup table (TransferFunction::kTableSize
 /// texels at their centres, linearly interpolated as the shaders read it) has a non-zero

@@ -93,8 +93,10 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
         auto [off1, bricks] = compareSkipping(s, "bricks");
         EXPECT_LT(ends, 0.5 * off) << camera;
         EXPECT_GT(ends, 0.0) << camera;
-        // No ray of these meets an empty brick between occupied ones: the same samples.
-        EXPECT_EQ(ends, bricks) << camera;
+        // Only grazing rays leave the sphere's staircase of bricks and enter it again: ends
+        // samples those few empty bricks too (measured 3-4 % more samples with 4^3 bricks).
+        EXPECT_GE(ends, bricks) << camera;
+        EXPECT_LT(ends, 1.1 * bricks) << camera;
     }
     // Opaque shadow rays skip at their ends too: the same pixels.
     s.rc->shadows.set("opaqueRays");
