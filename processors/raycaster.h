@@ -56,7 +56,7 @@ namespace lucent {
 ///   shadowThreshold  opaqueRays: the opacity that blocks the light (0..1, default 0.5).
 ///   shadowBias    voxel lengths between a sample and the point whose visibility it takes
 ///                 (0..16, default 1), for every technique: avoids self-shadowing acne.
-///   emptySpaceSkipping  jump over bricks of 8^3 voxels where the transfer function is
+///   emptySpaceSkipping  jump over bricks of 4^3 voxels where the transfer function is
 ///                 transparent (core/emptyspace.h); the image does not change (default on).
 ///   emptySpaceMode  ends | bricks | auto: jump only over the empty bricks before the
 ///                 first and after the last occupied one along the ray, outside the sampling
