@@ -99,13 +99,13 @@ double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ive
     return span > 0 ? double(empty) / double(span) : 0.0;
 }
 
-OccupancyCache::OccupancyCache() = default;
+OccupancyCache::OccupancyCache(int brickSize) : brickSize_(std::max(1, brickSize)) {}
 OccupancyCache::~OccupancyCache() = default;
 
 void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
                             double isoValue, double margin) {
     if (!ranges_ || volume_.lock() != volume) {
-        ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*volume));
+        ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*volume, brickSize_));
         volume_ = volume;
         texture_.reset();
     }

@@ -21,12 +21,16 @@ class Volume;
 /// on each side: a trilinear sample anywhere in brick b reads only voxels of b and its apron,
 /// so its value lies in the brick's range (voxels as the GPU texture holds them: non-finite
 /// float voxels count as 0).
+/// Voxels per brick edge unless a processor asks for others: 4 (8 until the brick test's
+/// uniforms were read once per ray; docs/performance.md, what was tried).
+inline constexpr int kDefaultBrickSize = 4;
+
 struct BrickRanges {
-    int brickSize = 4;
+    int brickSize = kDefaultBrickSize;
     glm::ivec3 bricks{0};               // ceil(dims / brickSize)
     std::vector<glm::vec2> range;       // (min, max) TF coordinate, x fastest
 };
-BrickRanges computeBrickRanges(const Volume& volume, int brickSize = 4);
+BrickRanges computeBrickRanges(const Volume& volume, int brickSize = kDefaultBrickSize);
 
 /// Per brick 1 where the transfer function's lookup table (TransferFunction::kTableSize
 /// texels at their centres, linearly interpolated as the shaders read it) has a non-zero
@@ -54,7 +58,7 @@ inline constexpr double kEndsOnlyInteriorEmpty = 0.05;
 /// re-uses it). Needs a current GL context.
 class OccupancyCache {
 public:
-    OccupancyCache();
+    explicit OccupancyCache(int brickSize = kDefaultBrickSize);
     ~OccupancyCache();
     /// Brings the occupancy up to date for this volume, transfer function, iso value and
     /// margin (brickOccupancy's: widen it where samples read values less exactly than the
@@ -71,6 +75,7 @@ public:
     bool skipEndsOnly(const std::string& mode) const;
 
 private:
+    int brickSize_;
     std::weak_ptr<const Volume> volume_;
     std::unique_ptr<BrickRanges> ranges_;
     std::shared_ptr<Texture3D> texture_;

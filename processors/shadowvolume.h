@@ -48,7 +48,10 @@ public:
     OptionProperty emptySpaceMode;
 
 private:
-    OccupancyCache occupancy_;
+    // 8^3 bricks: the cells' rays start inside the volume and are short, so their ends loops
+    // pay for every extra brick; with 4^3 bricks the MRI's 128-cell rebuild took 8 % longer
+    // (docs/performance.md).
+    OccupancyCache occupancy_{8};
 };
 
 }  // namespace lucent
