@@ -17,14 +17,14 @@ class Program;
 class Texture3D;
 class Volume;
 
-/// The TF-coordinate range of every brick of `brickSize`^3 voxels, with a one-voxel apron
-/// on each side: a trilinear sample anywhere in brick b reads only voxels of b and its apron,
-/// so its value lies in the brick's range (voxels as the GPU texture holds them: non-finite
-/// float voxels count as 0).
 /// Voxels per brick edge unless a processor asks for others: 4 (8 until the brick test's
 /// uniforms were read once per ray; docs/performance.md, what was tried).
 inline constexpr int kDefaultBrickSize = 4;
 
+/// The TF-coordinate range of every brick of `brickSize`^3 voxels, with a one-voxel apron
+/// on each side: a trilinear sample anywhere in brick b reads only voxels of b and its apron,
+/// so its value lies in the brick's range (voxels as the GPU texture holds them: non-finite
+/// float voxels count as 0).
 struct BrickRanges {
     int brickSize = kDefaultBrickSize;
     glm::ivec3 bricks{0};               // ceil(dims / brickSize)

@@ -50,7 +50,7 @@ public:
 private:
     // 8^3 bricks: the cells' rays start inside the volume and are short, so their ends loops
     // pay for every extra brick; with 4^3 bricks the MRI's 128-cell rebuild took 8 % longer
-    // (docs/performance.md).
+    // (docs/notes.md, 2026-12-17 night; docs/processors.md).
     OccupancyCache occupancy_{8};
 };
 

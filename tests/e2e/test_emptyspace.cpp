@@ -60,7 +60,7 @@ TEST(EmptySpaceSkipping, SameImageFewerSamples) {
     s.rc->shadows.set("alphaRays");
     auto [off, on] = compareSkipping(s, "bricks");
     // Skipping at the ends only also samples the empty bricks between the torus's sides
-    // (few at 6^3 bricks): at least as many samples as at every brick, far fewer than none.
+    // (few at 12^3 bricks): at least as many samples as at every brick, far fewer than none.
     auto [off1, ends] = compareSkipping(s, "ends");
     std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", off, on, ends);
     EXPECT_EQ(off1, off);
@@ -108,16 +108,18 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
 }
 
 // A volume whose size is not a multiple of the brick size ends in partial bricks, which a
-// jump may cross beyond the ray's last sample. A block of whole bricks (voxels 10-29 of 44:
-// bricks 1-3, whose aprons do not reach bricks 0 and 4) has no empty brick between occupied
-// ones along any ray, so both modes take exactly the same samples, and count them alike.
+// jump may cross beyond the ray's last sample: 46 voxels end in a brick of 2 (4^3 bricks;
+// of 6 with 8^3). A block of whole bricks (voxels 12-31: 4^3 bricks 3-7, occupied with their
+// neighbours 2 and 8 through the aprons) has no empty brick between occupied ones along any
+// ray, so both modes take exactly the same samples, and count them alike.
 TEST(EmptySpaceSkipping, PartialBricksAtTheFarEdgeAreCountedOnce) {
+    static_assert(46 % kDefaultBrickSize != 0, "the volume must end in a partial brick");
     auto feed = std::make_unique<VolumeFeed>();
-    auto v = std::make_shared<Volume>(glm::ivec3(44), VoxelType::UInt8);
+    auto v = std::make_shared<Volume>(glm::ivec3(46), VoxelType::UInt8);
     std::fill_n(v->as<std::uint8_t>(), v->voxelCount(), std::uint8_t(0));
-    for (int z = 10; z < 30; ++z)
-        for (int y = 10; y < 30; ++y)
-            for (int x = 10; x < 30; ++x) v->setVoxel(x, y, z, 255);
+    for (int z = 12; z < 32; ++z)
+        for (int y = 12; y < 32; ++y)
+            for (int x = 12; x < 32; ++x) v->setVoxel(x, y, z, 255);
     feed->volume = v;
     Scene s(std::move(feed));
     s.net->setImageSize({48, 48});
