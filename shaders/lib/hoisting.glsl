@@ -32,4 +32,5 @@ vec4 hoisted(vec4 x) { return x * hoistingOne; }
 mat3 hoisted(mat3 x) { return x * hoistingOne; }
 mat4 hoisted(mat4 x) { return x * hoistingOne; }
 int hoisted(int x) { return x * hoistingOneInt; }
+ivec2 hoisted(ivec2 x) { return x * hoistingOneInt; }
 ivec3 hoisted(ivec3 x) { return x * hoistingOneInt; }

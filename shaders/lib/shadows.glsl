@@ -180,7 +180,7 @@ void beginShadows() {
 #endif
 #if SHADOW_MODE == SHADOW_MAP
     shadowMapRadius = hoisted(shadowFilterRadius);
-    shadowMapSize = hoisted(ivec3(textureSize(shadowMapDepth, 0), 0)).xy;
+    shadowMapSize = hoisted(textureSize(shadowMapDepth, 0));
 #elif SHADOW_MODE == SHADOW_DEEP_MAP
     deepLayers = hoisted(deepShadowLayers);
     deepMapSize = hoisted(textureSize(deepShadowPoints, 0)).yz;

@@ -337,6 +337,24 @@ TEST(ShadingTest, GradientAngularErrorOnMarschnerLobb) {
     EXPECT_LT(err["filteredSobel"], err["forward"]);
 }
 
+namespace {
+
+std::unique_ptr<VolumeSource> sphereSource(int size) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set("sphere");
+    src->size.set(size);
+    return src;
+}
+
+/// The sphere's shell classified opaque from 0.5 on, Phong shaded, at 48x48.
+void phongSphere(SideBySide& s) {
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
+    s.rc->shading.set("phong");
+}
+
+}  // namespace
+
 // lighting = distant: the light and the viewer at infinity, seen from the volume's centre.
 // With a directional light and an orthographic camera that is no approximation: the image is
 // the exact one. With a point light beside the volume and a perspective camera it is one:
@@ -344,13 +362,8 @@ TEST(ShadingTest, GradientAngularErrorOnMarschnerLobb) {
 // exceeds the exact shader's, within a stated bound (measured on a sphere: RMSE 0.018 against
 // 0.00056; bound 0.03).
 TEST(ShadingTest, DistantLightingIsExactForDistantLightAndViewerAndBoundedOtherwise) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("sphere");
-    src->size.set(32);
-    SideBySide s(std::move(src));
-    s.net->setImageSize({48, 48});
-    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
-    s.rc->shading.set("phong");
+    SideBySide s(sphereSource(32));
+    phongSphere(s);
     EXPECT_EQ(s.rc->shaderDefines().count("SHADE_DISTANT"), 0u);
     s.eep->camera.fromString("eye=1 2 4;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2.5");
     s.rc->light.fromString("type=directional;position=1 2 3;ambient=0.2 0.2 0.2;"
@@ -390,13 +403,8 @@ TEST(ShadingTest, DistantLightingIsExactForDistantLightAndViewerAndBoundedOtherw
 // vector per ray without a per-sample fallback. Without the define the shader would light
 // along (1, 0, 0).
 TEST(ShadingTest, DirectionalLightWithoutDirectionLightsAlongTheNormal) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("sphere");
-    src->size.set(32);
-    SideBySide s(std::move(src));
-    s.net->setImageSize({48, 48});
-    s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.5 0.9 0.7 0.3 0.8; 1 0.9 0.7 0.3 1");
-    s.rc->shading.set("phong");
+    SideBySide s(sphereSource(32));
+    phongSphere(s);
     s.eep->camera.fromString("eye=1.2 1.6 2.4;center=0 0 0;up=0 1 0;fovy=40");
     s.rc->light.fromString("type=directional;position=1 0 0;ambient=0.2 0.2 0.2;"
                            "diffuse=0.7 0.7 0.7;specular=0.5 0.5 0.5");
