@@ -139,7 +139,8 @@ const LightFrame* Raycaster::affineLightMap(const Inputs& in) const {
 
 std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const {
     auto defines = shaderDefines();
-    // The deep shadow map's lookup filter comes with its data, not with a property of ours.
+    // The shadow maps' lookup filters come with their data, not with a property of ours.
+    if (in.shadowMap) defines["SHADOW_FILTER_RADIUS"] = std::to_string(in.shadowMap->filterRadius);
     if (in.deepShadowMap) defines["DEEP_SHADOW_BILINEAR"] = in.deepShadowMap->bilinear ? "1" : "0";
     // A directional light's map coordinates step along the ray instead of being projected.
     if (affineLightMap(in)) defines["LIGHT_AFFINE"] = "1";
@@ -188,7 +189,6 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
     if (const LightFrame* f = affineLightMap(in)) setAffineLightMapUniforms(program, *f, frame.textureToWorld);
     if (in.shadowMap) {
         setLightFrameUniforms(program, in.shadowMap->frame);
-        program.setUniform("shadowFilterRadius", in.shadowMap->filterRadius);
     }
     if (in.deepShadowMap) {
         setLightFrameUniforms(program, in.deepShadowMap->frame);

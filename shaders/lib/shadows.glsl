@@ -29,24 +29,43 @@ mat4 shadowTextureToWorld = mat4(0.0);  // textureToWorld, read once (beginShado
 #endif
 
 #if SHADOW_MODE == SHADOW_MAP
-layout(binding = 5) uniform sampler2D shadowMapDepth;
-uniform int shadowFilterRadius;  // percentage-closer filter over (2r + 1)^2 texels
-int shadowMapRadius = 0;         // shadowFilterRadius and the map's size, read once (beginShadows)
-ivec2 shadowMapSize = ivec2(0);
+layout(binding = 5) uniform sampler2D shadowMapDepth;  // GL_CLAMP_TO_EDGE (Texture2D's default)
+// The percentage-closer filter's radius r, over (2r + 1)^2 texels (ShadowMap::filterRadius,
+// set by the Raycaster with the map): compile-time, so that its taps unroll. A loop over a
+// uniform radius is a real loop on llvmpipe, and its nine clamped texelFetches cost a
+// fifth of the frame (docs/notes.md).
+#ifndef SHADOW_FILTER_RADIUS
+#error "SHADOW_MODE == SHADOW_MAP needs SHADOW_FILTER_RADIUS (the map's filterRadius)"
+#endif
+ivec2 shadowMapSize = ivec2(0);   // the map's size and its inverse, read once (beginShadows)
+vec2 shadowMapTexel = vec2(0.0);
 
-// Percentage-closer filtering of the map at (u, v, depth) uvd, inside the map.
+// Percentage-closer filtering of the map at (u, v, depth) uvd, inside the map: the fraction
+// of the texels c + (x, y), |x|, |y| <= r, clamped to the map, whose depth is at or beyond
+// the sample's, c the texel holding (u, v).
 float shadowMapLookup(vec3 uvd) {
     ivec2 size = shadowMapSize;
     ivec2 c = clamp(ivec2(floor(uvd.xy * vec2(size))), ivec2(0), size - 1);
-    int r = shadowMapRadius;
+    const int r = SHADOW_FILTER_RADIUS;
+#if SHADOW_FILTER_RADIUS == 0
+    return uvd.z <= texelFetch(shadowMapDepth, c, 0).r ? 1.0 : 0.0;
+#else
+    // One textureGather per 2x2 texels, at the corner between columns c - r + 2a and
+    // c - r + 2a + 1 (rows likewise): half a texel from where its footprint would change,
+    // and the sampler's edge clamp is the clamp above. The last gather of a row or column
+    // reaches one texel beyond c + r, which it leaves out. Its components are the texels
+    // (i0, j1), (i1, j1), (i1, j0), (i0, j0) (GLSL 4.50, 8.9.4).
     float lit = 0.0;
-    for (int y = -r; y <= r; ++y)
-        for (int x = -r; x <= r; ++x) {
-            float occluder = texelFetch(shadowMapDepth, clamp(c + ivec2(x, y), ivec2(0), size - 1), 0).r;
-            lit += uvd.z <= occluder ? 1.0 : 0.0;
+    for (int b = 0; b <= r; ++b)
+        for (int a = 0; a <= r; ++a) {
+            vec2 corner = vec2(c + ivec2(2 * a - r + 1, 2 * b - r + 1)) * shadowMapTexel;
+            vec4 occluders = textureGather(shadowMapDepth, corner);
+            float i1 = a < r ? 1.0 : 0.0, j1 = b < r ? 1.0 : 0.0;
+            lit += dot(vec4(lessThanEqual(vec4(uvd.z), occluders)), vec4(j1, i1 * j1, i1, 1.0));
         }
     float k = float(2 * r + 1);
     return lit / (k * k);
+#endif
 }
 
 float shadowMapVisibility(vec3 start) {
@@ -179,8 +198,8 @@ void beginShadows() {
     shadowTextureToWorld = hoisted(textureToWorld);
 #endif
 #if SHADOW_MODE == SHADOW_MAP
-    shadowMapRadius = hoisted(shadowFilterRadius);
     shadowMapSize = hoisted(textureSize(shadowMapDepth, 0));
+    shadowMapTexel = hoisted(1.0 / vec2(textureSize(shadowMapDepth, 0)));
 #elif SHADOW_MODE == SHADOW_DEEP_MAP
     deepLayers = hoisted(deepShadowLayers);
     deepMapSize = hoisted(textureSize(deepShadowPoints, 0)).yz;

@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 
+#include "core/gl/glcontext.h"
+#include "core/gl/gltexture.h"
+#include "core/gl/shadermanager.h"
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
 #include "tests/common/referencecacheenv.h"
@@ -149,6 +154,65 @@ TEST(ShadowMapTest, ConvergesToTheOpaqueReference) {
     EXPECT_LT(previous, 0.02);
 }
 
+// The shadow map's percentage-closer filter on its own (tests/data/shaders/pcf.comp): at every
+// query, the fraction of the (2r + 1)^2 texels around the query's texel, clamped to the map,
+// whose depth is at or beyond the query's. The map is 13x11, so the filter reaches over every
+// edge; its depths are 0.25, 0.5 or 0.75 at random against a query depth of 0.5, so equal
+// depths count as lit. Radii 1 to 3 gather 2x2 texels at a time, 0 fetches one.
+TEST(ShadowMapTest, LookupIsTheBoxFilterOfClampedTexels) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
+                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    const glm::ivec2 mapSize(13, 11), grid(40, 36);
+    std::vector<float> map(mapSize.x * mapSize.y);
+    std::uint32_t state = 12345;
+    for (float& d : map) {
+        state = state * 1664525u + 1013904223u;
+        d = 0.25f * float(1 + (state >> 16) % 3);
+    }
+    Texture2D depth(mapSize, GL_R32F);
+    depth.setFilter(GL_NEAREST, GL_NEAREST);  // as the ShadowMapper's
+    depth.upload(GL_RED, GL_FLOAT, map.data());
+    Texture2D result(grid, GL_R32F);
+    for (int r = 0; r <= 3; ++r) {
+        ProgramSpec spec;
+        spec.compute = "pcf.comp";
+        spec.defines = {{"SHADOW_FILTER_RADIUS", std::to_string(r)}};
+        auto program = shaders.program(spec);
+        program->use();
+        program->setUniform("depth", 0.5f);
+        // Half a query from the texel corners: no (u, v) lands within 0.03 texels of a map
+        // texel's edge, where float rounding could pick either texel.
+        program->setUniform("jitter", glm::vec2(0.5f));
+        depth.bind(5);
+        glBindImageTexture(0, result.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+        program->dispatch(grid.x / 8, (grid.y + 7) / 8);
+        glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+        const std::vector<float> got = result.readFloats(1);
+        int mismatches = 0;
+        for (int y = 0; y < grid.y; ++y)
+            for (int x = 0; x < grid.x; ++x) {
+                const glm::ivec2 c = glm::clamp(
+                    glm::ivec2(glm::floor((glm::vec2(x, y) + 0.5f) / glm::vec2(grid) * glm::vec2(mapSize))),
+                    glm::ivec2(0), mapSize - 1);
+                int lit = 0;
+                for (int dy = -r; dy <= r; ++dy)
+                    for (int dx = -r; dx <= r; ++dx) {
+                        const glm::ivec2 t = glm::clamp(c + glm::ivec2(dx, dy), glm::ivec2(0), mapSize - 1);
+                        lit += 0.5f <= map[t.y * mapSize.x + t.x] ? 1 : 0;
+                    }
+                const float want = float(lit) / float((2 * r + 1) * (2 * r + 1));
+                const float have = got[y * grid.x + x];
+                if (std::abs(have - want) > 1e-6f && ++mismatches <= 5)
+                    ADD_FAILURE() << "radius " << r << " query (" << x << ", " << y << ") texel ("
+                                  << c.x << ", " << c.y << "): " << have << ", expected " << want;
+            }
+        EXPECT_EQ(mismatches, 0) << "radius " << r;
+    }
+    EXPECT_EQ(gl->checkErrors(), "");
+    shaders.clear();
+}
+
 // Changing only the filter re-uses the rendered map; a camera move re-runs neither.
 TEST(ShadowMapTest, FilterChangesReuseTheMapAndCameraMovesDoNotRerunIt) {
     ShadowScene s(16, {16, 16});
@@ -271,18 +335,23 @@ TEST(ShadowRaysTest, ShadowsOffCompileNoShadowCode) {
     ShaderManager shaders;
     Raycaster rc;
     rc.shading.set("phong");
-    auto program = [&] { return shaders.program({"fullscreen.vert", "raycaster.frag", "", rc.shaderDefines()}); };
+    auto program = [&] {
+        auto defines = rc.shaderDefines();
+        // What the Raycaster adds with a shadow map's data (definesFor).
+        if (rc.shadows.get() == "shadowMap") defines["SHADOW_FILTER_RADIUS"] = "1";
+        return shaders.program({"fullscreen.vert", "raycaster.frag", "", defines});
+    };
     EXPECT_EQ(rc.shaderDefines().count("SHADOW_MODE"), 0u);
     auto off = program();
     for (const char* u : {"shadowLight", "shadowRate", "shadowBias", "lightProjection",
-                          "shadowFilterRadius", "deepShadowLayers", "shadowVolumeOffset"})
+                          "shadowMapDepth", "deepShadowLayers", "shadowVolumeOffset"})
         EXPECT_EQ(off->uniformLocation(u), -1) << u;
     struct Mode {
         const char* name;
         const char* own;
     };
     for (const Mode& m : {Mode{"opaqueRays", "shadowThreshold"}, Mode{"alphaRays", "shadowRate"},
-                          Mode{"shadowMap", "shadowFilterRadius"},
+                          Mode{"shadowMap", "shadowMapDepth"},
                           Mode{"deepShadowMap", "deepShadowLayers"},
                           Mode{"shadowVolume", "shadowVolumeOffset"}}) {
         rc.shadows.set(m.name);
