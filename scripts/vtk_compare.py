@@ -14,8 +14,10 @@ with precomputed gradients as VTK's precomputed normals, in float16 and in 8 bit
 quantised ones, both lit exactly; then with VTK's own approximations too: 8-bit normals,
 light and viewer at infinity). Shadows: VTK 9.1 (Debian 12) has no volumetric
 shadows, so that row quotes the frame time of Lucent's cached shadow volume alone.
-Rounds alternate a VTK frame of every mode with a Lucent bench of every mode, so both see
-the same load; medians are taken over the rounds.
+Rounds alternate VTK's frames of every mode with a Lucent bench of every mode, so both see
+the same load. Both sides time the same views: from the network's camera, one untimed frame
+and then three timed ones, the camera turned by 10° before each; a round's time is their
+median, and the table takes the median over the rounds.
 
 usage: scripts/vtk_compare.py [--lucent build/bin/lucent] [--size 512] [--rounds 5]
                               [--out out/vtk-compare] [--markdown FILE]
@@ -135,6 +137,17 @@ class VtkScene:
         win.AddRenderer(ren)
         win.SetSize(size, size)
         self.ren, self.win, self.cam = ren, win, cam
+        self.home = (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
+
+    def frames(self, shaded, frames, orbit):
+        """Median frame time over the views Lucent's `lucent_bench` times: from the network's
+        camera, one untimed frame turned by `orbit`, then `frames` timed ones, each turned by
+        `orbit` again (bench --warmup 1 --orbit)."""
+        self.cam.SetPosition(*self.home[0])
+        self.cam.SetFocalPoint(*self.home[1])
+        self.cam.SetViewUp(*self.home[2])
+        self.render(shaded, orbit)
+        return statistics.median(self.render(shaded, orbit) for _ in range(frames))
 
     def render(self, shaded, orbit=0.0):
         self.prop.SetShade(1 if shaded else 0)
@@ -157,9 +170,14 @@ class VtkScene:
         w.Write()
 
 
+FRAMES = 3    # timed frames per mode and round, on both sides
+ORBIT = 10.0  # degrees the camera turns before every frame
+
+
 def lucent_bench(lucent, size, network, *varies):
     extra = [arg for v in varies for arg in ("--vary", v)]
-    configs, renderer = benchlib.bench(lucent, network, f"{size}x{size}", 3, "--orbit", "10", *extra)
+    configs, renderer = benchlib.bench(lucent, network, f"{size}x{size}", FRAMES, "--orbit", str(ORBIT),
+                                       *extra)
     return [c["frame_ms_median"] for c in configs], renderer
 
 
@@ -202,7 +220,7 @@ def main():
     renderer = ""
     for r in range(a.rounds):
         for mode, shaded in (("unshaded", False), ("phong", True)):
-            vtk_ms[mode].append(scene.render(shaded, orbit=10.0))
+            vtk_ms[mode].append(scene.frames(shaded, FRAMES, ORBIT))
         (none_ms, phong_ms), renderer = lucent_bench(a.lucent, a.size, NETWORK,
                                                      "raycaster.shading=none,phong")
         lucent_ms["unshaded"].append(none_ms)
@@ -246,7 +264,8 @@ def main():
             lines.append(f"| {label} | {v:.0f} | {l:.0f} | {l / v:.2f}× |")
     head = (benchlib.machine(renderer, load, f"VTK {__import__('vtk').vtkVersion.GetVTKVersion()}; ") +
             f"; {a.size}², sample distance 0.5 voxel, "
-            f"median of {a.rounds} rounds, camera orbiting 10° per frame.")
+            f"median of {a.rounds} rounds of {FRAMES} frames each, the camera turned {ORBIT:g}° before "
+            "every frame, the same views on both sides.")
     print(head)
     print("\n".join(lines))
     if a.markdown:
