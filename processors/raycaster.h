@@ -115,7 +115,8 @@ protected:
     };
     /// Reads the inports and throws Error for missing or mismatched data.
     Inputs gatherInputs() const;
-    /// shaderDefines() plus what comes with the data (the deep shadow map's filter).
+    /// shaderDefines() plus what comes with the data (both shadow maps' lookup filters, the
+    /// gradients' encoding, the light maps' affine stepping).
     std::map<std::string, std::string> definesFor(const Inputs& in) const;
     /// The frame of the light map the inputs hold (shadow map or deep shadow map) where its
     /// coordinates step along the ray (LIGHT_AFFINE: a directional light), else null.

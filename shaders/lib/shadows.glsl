@@ -32,8 +32,8 @@ mat4 shadowTextureToWorld = mat4(0.0);  // textureToWorld, read once (beginShado
 layout(binding = 5) uniform sampler2D shadowMapDepth;  // GL_CLAMP_TO_EDGE (Texture2D's default)
 // The percentage-closer filter's radius r, over (2r + 1)^2 texels (ShadowMap::filterRadius,
 // set by the Raycaster with the map): compile-time, so that its taps unroll. A loop over a
-// uniform radius is a real loop on llvmpipe, and its nine clamped texelFetches cost a
-// fifth of the frame (docs/notes.md).
+// uniform radius is a real loop on llvmpipe: there the eight taps a 3x3 filter adds to one
+// clamped texelFetch cost about a fifth of the unshadowed frame (docs/notes.md).
 #ifndef SHADOW_FILTER_RADIUS
 #error "SHADOW_MODE == SHADOW_MAP needs SHADOW_FILTER_RADIUS (the map's filterRadius)"
 #endif

@@ -181,12 +181,12 @@ TEST(ShadowMapTest, LookupIsTheBoxFilterOfClampedTexels) {
         auto program = shaders.program(spec);
         program->use();
         program->setUniform("depth", 0.5f);
-        // Half a query from the texel corners: no (u, v) lands within 0.03 texels of a map
+        // Half a query from the texel corners: no (u, v) lands within 0.012 texels of a map
         // texel's edge, where float rounding could pick either texel.
         program->setUniform("jitter", glm::vec2(0.5f));
         depth.bind(5);
         glBindImageTexture(0, result.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-        program->dispatch(grid.x / 8, (grid.y + 7) / 8);
+        program->dispatch((grid.x + 7) / 8, (grid.y + 7) / 8);  // beyond the image: discarded
         glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
         const std::vector<float> got = result.readFloats(1);
         int mismatches = 0;
