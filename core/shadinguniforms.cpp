@@ -45,6 +45,10 @@ void addShadingDefines(std::map<std::string, std::string>& defines, const Light&
     // direction has one light and half vector per ray (lib/shading.glsl SHADE_PER_RAY_LIGHT).
     if (directional && glm::length(glm::dvec3(light.position)) < kReferenceTinyLength)
         defines["LIGHT_NO_DIRECTION"] = "1";
+    // A point light of attenuation (1, 0, 0) divides by 1 at every sample: compiled out
+    // (LIGHT_UNATTENUATED), the same pixels bit for bit.
+    if (!directional && light.attenuation == glm::vec3(1.0f, 0.0f, 0.0f))
+        defines["LIGHT_UNATTENUATED"] = "1";
     defines["CAMERA_ORTHOGRAPHIC"] = camera.projection == Camera::Projection::Orthographic ? "1" : "0";
 }
 

@@ -100,6 +100,11 @@ const bool shadeOrthographic = CAMERA_ORTHOGRAPHIC != 0;
 #ifndef LIGHT_NO_DIRECTION
 #define LIGHT_NO_DIRECTION 0
 #endif
+// LIGHT_UNATTENUATED 1: a point light of attenuation (1, 0, 0) (core/shadinguniforms.cpp):
+// its attenuation is 1 at every distance.
+#ifndef LIGHT_UNATTENUATED
+#define LIGHT_UNATTENUATED 0
+#endif
 #if defined(SHADE_VIEW_VECTOR) && defined(LIGHT_DIRECTIONAL) && !SHADE_DISTANT
 #if LIGHT_DIRECTIONAL && !LIGHT_NO_DIRECTION
 #define SHADE_PER_RAY_LIGHT 1
@@ -154,7 +159,7 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
     float toLightLength = length(toLight);
     s.L = toLightLength > 1e-12 ? toLight / toLightLength : s.N;  // light at the sample
     s.att = 1.0;
-    if (shadePointLight) {
+    if (shadePointLight && !bool(LIGHT_UNATTENUATED)) {
         float d = toLightLength;
         // Clamped as in the reference: a light with no constant term sitting on a sample.
         s.att = 1.0 / max(shadeAttenuation.x + shadeAttenuation.y * d + shadeAttenuation.z * d * d,

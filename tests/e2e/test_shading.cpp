@@ -425,3 +425,33 @@ TEST(ShadingTest, DirectionalLightWithoutDirectionLightsAlongTheNormal) {
     EXPECT_GT(compareImages(s.gpu->image, alongX).rmse, 0.02) << "lit along the normal, not along x";
     EXPECT_LT(m.rmse, 3.0 * alongXError + 1e-4);
 }
+
+// A point light of attenuation (1, 0, 0) divides by 1 at every sample, so the Raycaster
+// compiles the attenuation out (LIGHT_UNATTENUATED): the same pixels bit for bit as with an
+// attenuation the define does not cover but that is 1 in float at these distances
+// (1 + 1e-30 d^2), and a real attenuation still darkens the image.
+TEST(ShadingTest, UnattenuatedPointLightCompilesTheAttenuationOut) {
+    SideBySide s(sphereSource(32));
+    phongSphere(s);
+    s.eep->camera.fromString("eye=1.2 1.6 2.4;center=0 0 0;up=0 1 0;fovy=40");
+    const std::string light = "type=point;position=2 3 2;ambient=0.2 0.2 0.2;diffuse=0.7 0.7 0.7;"
+                              "specular=0.5 0.5 0.5;attenuation=";
+    s.rc->light.fromString(light + "1 0 0");
+    EXPECT_EQ(s.rc->shaderDefines().count("LIGHT_UNATTENUATED"), 1u);
+    s.configureGpu();
+    s.run();
+    const Image compiledOut = s.gpu->image;
+    EXPECT_LT(compareImages(compiledOut, s.cpu->image).rmse, 0.02);
+    s.rc->light.fromString(light + "1 0 1e-30");
+    EXPECT_EQ(s.rc->shaderDefines().count("LIGHT_UNATTENUATED"), 0u);
+    s.configureGpu();
+    s.run();
+    EXPECT_EQ(compareImages(s.gpu->image, compiledOut).maxAbs, 0.0);
+    s.rc->light.fromString(light + "1 0 0.5");
+    s.configureGpu();
+    s.run();
+    EXPECT_GT(compareImages(s.gpu->image, compiledOut).rmse, 0.01) << "attenuated";
+    // Directional lights are never attenuated: no define for them.
+    s.rc->light.fromString("type=directional;position=2 3 2;attenuation=1 0 0");
+    EXPECT_EQ(s.rc->shaderDefines().count("LIGHT_UNATTENUATED"), 0u);
+}
