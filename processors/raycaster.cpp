@@ -187,9 +187,7 @@ void Raycaster::setUniforms(Program& program, const Inputs& in) const {
         setShadowRayUniforms(program, light.get(), frame.textureToWorld,
                              {shadowSamplingRate.get(), shadowThreshold.get(), shadowBias.get()});
     if (const LightFrame* f = affineLightMap(in)) setAffineLightMapUniforms(program, *f, frame.textureToWorld);
-    if (in.shadowMap) {
-        setLightFrameUniforms(program, in.shadowMap->frame);
-    }
+    if (in.shadowMap) setLightFrameUniforms(program, in.shadowMap->frame);
     if (in.deepShadowMap) {
         setLightFrameUniforms(program, in.deepShadowMap->frame);
         program.setUniform("deepShadowLayers", in.deepShadowMap->layers);

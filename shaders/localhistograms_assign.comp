@@ -18,12 +18,12 @@ void main() {
     uint p = gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * 64u;
     if (p >= pointCount) return;
     beginHoisting(gl_NumWorkGroups.x > 0u);
-    int centres_ = hoisted(centreCount);  // read once, not at every centre (lib/hoisting.glsl)
+    int numCentres = hoisted(centreCount);  // read once, not at every centre (lib/hoisting.glsl)
     float x[HISTOGRAM_BINS];
     for (int b = 0; b < HISTOGRAM_BINS; ++b) x[b] = points[p * uint(HISTOGRAM_BINS) + uint(b)];
     float best = 3.4e38;
     uint bestIndex = 0u;
-    for (int c = 0; c < centres_; ++c) {
+    for (int c = 0; c < numCentres; ++c) {
         uint base = uint(c) * uint(HISTOGRAM_BINS);
         float d = 0.0;
         for (int b = 0; b < HISTOGRAM_BINS && d < best; ++b) {

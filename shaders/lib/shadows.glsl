@@ -199,7 +199,7 @@ void beginShadows() {
 #endif
 #if SHADOW_MODE == SHADOW_MAP
     shadowMapSize = hoisted(textureSize(shadowMapDepth, 0));
-    shadowMapTexel = hoisted(1.0 / vec2(textureSize(shadowMapDepth, 0)));
+    shadowMapTexel = 1.0 / vec2(shadowMapSize);
 #elif SHADOW_MODE == SHADOW_DEEP_MAP
     deepLayers = hoisted(deepShadowLayers);
     deepMapSize = hoisted(textureSize(deepShadowPoints, 0)).yz;
