@@ -68,6 +68,43 @@ std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const Transf
     return occupied;
 }
 
+std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks) {
+    const std::size_t count = std::size_t(bricks.x) * std::size_t(bricks.y) * std::size_t(bricks.z);
+    if (occupied.size() != count)
+        throw Error("emptyDistance: " + std::to_string(occupied.size()) + " bricks for a grid of " +
+                    formatSize(bricks));
+    // A breadth-first search from every occupied brick over the 26 neighbours: its layer k is
+    // the shell of Chebyshev distance k.
+    std::vector<std::uint8_t> distance(count, 255);
+    std::vector<std::size_t> layer, next;
+    for (std::size_t k = 0; k < count; ++k)
+        if (occupied[k] != 0) {
+            distance[k] = 0;
+            layer.push_back(k);
+        }
+    const std::size_t sx = std::size_t(bricks.x), sxy = sx * std::size_t(bricks.y);
+    for (int d = 1; d < 255 && !layer.empty(); ++d) {
+        next.clear();
+        for (std::size_t k : layer) {
+            const int x = int(k % sx), y = int((k / sx) % std::size_t(bricks.y)), z = int(k / sxy);
+            for (int dz = -1; dz <= 1; ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy, nz = z + dz;
+                        if (nx < 0 || ny < 0 || nz < 0 || nx >= bricks.x || ny >= bricks.y ||
+                            nz >= bricks.z)
+                            continue;
+                        const std::size_t n = std::size_t(nz) * sxy + std::size_t(ny) * sx + std::size_t(nx);
+                        if (distance[n] != 255) continue;
+                        distance[n] = std::uint8_t(d);
+                        next.push_back(n);
+                    }
+        }
+        layer.swap(next);
+    }
+    return distance;
+}
+
 double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks) {
     if (occupied.size() != std::size_t(bricks.x) * bricks.y * bricks.z)
         throw Error("interiorEmptyFraction: " + std::to_string(occupied.size()) +
@@ -115,6 +152,7 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
     margin_ = margin;
     std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
     interiorEmpty_ = lucent::interiorEmptyFraction(occupied, ranges_->bricks);
+    occupied = emptyDistance(occupied, ranges_->bricks);
     if (!texture_) {
         texture_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
                                                occupied.data());

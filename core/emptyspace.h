@@ -40,6 +40,13 @@ BrickRanges computeBrickRanges(const Volume& volume, int brickSize = kDefaultBri
 std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const TransferFunction& tf,
                                          double isoValue = -1.0, double margin = 1e-4);
 
+/// Per brick of an occupancy grid (x fastest) 0 where it is occupied, else its Chebyshev
+/// distance in bricks to the nearest occupied brick, capped at 255 (255 everywhere when none
+/// is): an empty brick of distance d is the centre of (2d - 1)^3 empty bricks, which a ray
+/// jumps over at once (lib/emptyspace.glsl, emptyRegion). This is what the occupancy texture
+/// holds.
+std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
+
 /// How much empty space lies inside the occupied part of the volume, view-independently: over
 /// every row of bricks along x, y and z, the empty bricks between the row's first and last
 /// occupied brick, as a fraction of the bricks from the first to the last (0 where no brick
@@ -53,9 +60,9 @@ double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ive
 inline constexpr double kEndsOnlyInteriorEmpty = 0.05;
 
 /// What a processor that skips empty space keeps (lib/emptyspace.glsl, define SKIP_EMPTY):
-/// the brick ranges of its volume (made once per volume) and the R8 occupancy texture (re-made
-/// only when the transfer function's keys or the iso value change: a camera or light move
-/// re-uses it). Needs a current GL context.
+/// the brick ranges of its volume (made once per volume) and the R8 occupancy texture of each
+/// brick's emptyDistance (re-made only when the transfer function's keys or the iso value
+/// change: a camera or light move re-uses it). Needs a current GL context.
 class OccupancyCache {
 public:
     explicit OccupancyCache(int brickSize = kDefaultBrickSize);

@@ -21,8 +21,9 @@
 //     SPAWN_STOPS        1: r + t = 1, the march ends at the hit
 //     HIT_ISO            1: a hit where s crosses isoValue; 0: where TF alpha crosses it
 //     ENVIRONMENT_GRADIENT  1: rays leaving the volume see a sky gradient
-//   SKIP_EMPTY           1: jump over bricks whose occupancy (unit 15) is 0: transparent for
-//                        the transfer function everywhere (core/emptyspace.h), with
+//   SKIP_EMPTY           1: jump over bricks that are transparent for the transfer function
+//                        everywhere, and over the empty box around each (occupancy, unit
+//                        15: lib/emptyspace.glsl, core/emptyspace.h), with
 //     SKIP_ENDS          1: only those before the first and after the last occupied brick,
 //                        outside the sampling loop, which then tests no occupancy (the
 //                        Raycaster's emptySpaceMode; not with RAY_SPAWN); 0: at every sample
@@ -475,11 +476,11 @@ void main() {
         if (!inside || spawned)
 #endif
         {
-            vec3 cell;
-            if (emptyBrick(p, cell)) {
-                // Every sample up to where the ray leaves the brick is transparent: go on
-                // with the first sample beyond, on the same sample grid.
-                int last = lastSampleInBrick(brickLeave(start, dir, cell) * float(n), i, n);
+            vec3 lo, hi;
+            if (emptyRegion(p, lo, hi)) {
+                // Every sample up to where the ray leaves the empty box is transparent: go
+                // on with the first sample beyond, on the same sample grid.
+                int last = lastSampleInBrick(boxExit(start, dir, lo, hi) * float(n), i, n);
 #if RAY_SPAWN
                 if (!spawned) previous = (float(last) + 0.5) / float(n);
 #endif

@@ -57,10 +57,10 @@ void main() {
         for (int i = first; i < end; ++i) {
             float s = s0 + (float(i) + 0.5) * ds;
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
-            vec3 cell;
-            if (emptyBrick(o + s * d, cell)) {
-                // Every sample up to where the ray leaves the brick is below the threshold.
-                int last = lastSampleInBrick((brickLeave(o, d, cell) - s0) / ds, i, n);
+            vec3 lo, hi;
+            if (emptyRegion(o + s * d, lo, hi)) {
+                // Every sample up to where the ray leaves the empty box is below the threshold.
+                int last = lastSampleInBrick((boxExit(o, d, lo, hi) - s0) / ds, i, n);
                 below = s0 + (float(last) + 0.5) * ds;
                 i = last;
                 continue;

@@ -1,69 +1,72 @@
 // Empty-space skipping (core/emptyspace.h, docs/performance.md): the occupancy of the
-// bricks of brickSize^3 voxels (0: the transfer function is transparent for every sample in
-// the brick). Needs `volumeDims`. The Raycaster, the ShadowMapper and the ShadowVolume bind
+// bricks of brickSize^3 voxels (0: the brick is occupied; else the transfer function is
+// transparent for every sample in it, and the value is its distance to the nearest occupied
+// brick). Needs `volumeDims`. The Raycaster, the ShadowMapper and the ShadowVolume bind
 // the occupancy to unit 15 when their `emptySpaceSkipping` is on (define SKIP_EMPTY;
 // OccupancyCache::bind).
 #pragma once
 #include "lib/box.glsl"
 #include "lib/hoisting.glsl"
 
-layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 transparent
+layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 occupied, else d / 255
 uniform float brickSize;                           // voxels per brick edge
 
 // volumeDims, brickSize and the occupancy's last brick, read once per invocation by
 // beginEmptySpace() (after beginHoisting(); lib/hoisting.glsl).
 vec3 emptyDims = vec3(0.0);
 float emptyBrickSize = 0.0;
+vec3 emptyBrickExtent = vec3(0.0);  // a brick's edges in texture space
 vec3 emptyLastBrick = vec3(0.0);
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
     emptyBrickSize = hoisted(brickSize);
+    emptyBrickExtent = emptyBrickSize / emptyDims;
     emptyLastBrick = vec3(hoisted(textureSize(occupancy, 0) - 1));
 }
 
-// The brick of texture position p (the brick of the voxel p lies in), and whether it is empty.
-bool emptyBrick(vec3 p, out vec3 cell) {
+// Whether the brick of texture position p (the brick of the voxel p lies in) is empty, and
+// then the box [lo, hi] (texture space) of the bricks around it known to be empty: the
+// occupancy holds an empty brick's Chebyshev distance d in bricks to the nearest occupied one
+// (core/emptyspace.h, emptyDistance), so the (2d - 1)^3 bricks centred on it are empty. A ray
+// in the brick jumps to where it leaves that box; the box may reach beyond the volume, where
+// no ray samples. The bricks' one-voxel apron covers the rounding at the box's faces as at a
+// single brick's.
+bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
     // Clamped both ways: a light ray's point may lie a rounding error outside the box.
-    cell = clamp(floor(floor(p * emptyDims) / emptyBrickSize), vec3(0.0), emptyLastBrick);
-    return texelFetch(occupancy, ivec3(cell), 0).r == 0.0;
-}
-
-// The parameter s at which start + s dir leaves brick `cell` (texture space).
-float brickLeave(vec3 start, vec3 dir, vec3 cell) {
-    return boxExit(start, dir, cell * emptyBrickSize / emptyDims, (cell + 1.0) * emptyBrickSize / emptyDims);
-}
-
-// And at which it enters it.
-float brickEnter(vec3 start, vec3 dir, vec3 cell) {
-    return boxEntry(start, dir, cell * emptyBrickSize / emptyDims, (cell + 1.0) * emptyBrickSize / emptyDims);
+    vec3 cell = clamp(floor(floor(p * emptyDims) / emptyBrickSize), vec3(0.0), emptyLastBrick);
+    float d = texelFetch(occupancy, ivec3(cell), 0).r * 255.0;  // k / 255 * 255 is k again
+    float reach = max(d - 1.0, 0.0);
+    lo = (cell - reach) * emptyBrickExtent;
+    hi = (cell + (reach + 1.0)) * emptyBrickExtent;
+    return d != 0.0;
 }
 
 // The last sample inside a brick, for a ray whose sample k sits at k + 0.5 in sample units
 // and leaves the brick at `leave` (same units): at least i, the sample found in the brick, and
 // at most n - 1. Clamped before the conversion to int: a ray almost parallel to a face leaves
-// it at a huge parameter. Every brick jump (the rays' loops, skipEmptyEnds) goes through here.
+// it at a huge parameter. Every jump (the rays' loops, skipEmptyEnds) goes through here.
 int lastSampleInBrick(float leave, int i, int n) {
     return max(int(ceil(clamp(leave - 0.5, 0.0, float(n)))) - 1, i);
 }
 
 // Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / n to
 // those from the first to the last sample in an occupied brick (first = end: none): the empty
-// bricks at both ends, jumped over brick by brick from either end of the ray.
+// bricks at both ends, jumped over box by box (emptyRegion) from either end of the ray.
 void skipEmptyEnds(vec3 start, vec3 dir, int n, out int first, out int end) {
     first = 0;
     while (first < n) {
-        vec3 cell;
-        if (!emptyBrick(start + dir * ((float(first) + 0.5) / float(n)), cell)) break;
-        // Every sample up to where the ray leaves the brick lies in it.
-        first = lastSampleInBrick(brickLeave(start, dir, cell) * float(n), first, n) + 1;
+        vec3 lo, hi;
+        if (!emptyRegion(start + dir * ((float(first) + 0.5) / float(n)), lo, hi)) break;
+        // Every sample up to where the ray leaves the empty box lies in it.
+        first = lastSampleInBrick(boxExit(start, dir, lo, hi) * float(n), first, n) + 1;
     }
     first = min(first, n);  // the last brick may reach beyond the ray's last sample
     end = n;
     while (end > first) {
-        vec3 cell;
-        if (!emptyBrick(start + dir * ((float(end - 1) + 0.5) / float(n)), cell)) break;
-        // And every sample from where it enters the brick.
-        float enter = clamp(brickEnter(start, dir, cell) * float(n) - 0.5, -1.0, float(n));
+        vec3 lo, hi;
+        if (!emptyRegion(start + dir * ((float(end - 1) + 0.5) / float(n)), lo, hi)) break;
+        // And every sample from where it enters the empty box.
+        float enter = clamp(boxEntry(start, dir, lo, hi) * float(n) - 0.5, -1.0, float(n));
         end = max(min(int(floor(enter)) + 1, end - 1), first);
     }
 }

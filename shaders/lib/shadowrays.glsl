@@ -84,9 +84,9 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     for (int i = first; i < end; ++i) {
         vec3 q = o + u * ((float(i) + 0.5) * dt);
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
-        vec3 cell;
-        if (skip && emptyBrick(q, cell)) {
-            i = lastSampleInBrick(brickLeave(o, u, cell) / dt, i, n);
+        vec3 lo, hi;
+        if (skip && emptyRegion(q, lo, hi)) {
+            i = lastSampleInBrick(boxExit(o, u, lo, hi) / dt, i, n);
             continue;
         }
 #endif

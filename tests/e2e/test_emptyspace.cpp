@@ -279,4 +279,39 @@ TEST(EmptySpaceSkipping, InteriorEmptyFraction) {
     }
 }
 
+// Each empty brick holds its Chebyshev distance to the nearest occupied one (the brick at the
+// centre of a box of (2d - 1)^3 empty bricks that the shaders jump over at once), capped at 255.
+TEST(EmptySpaceSkipping, EmptyDistanceIsTheChebyshevDistanceToTheNearestOccupiedBrick) {
+    const glm::ivec3 g(11, 7, 5);
+    std::vector<std::uint8_t> occupied(std::size_t(g.x * g.y * g.z), 0);
+    auto at = [&](int x, int y, int z) { return (std::size_t(z) * g.y + y) * g.x + x; };
+    occupied[at(1, 1, 1)] = 1;
+    occupied[at(9, 5, 3)] = 1;
+    occupied[at(6, 0, 4)] = 1;
+    std::vector<std::uint8_t> d = emptyDistance(occupied, g);
+    for (int z = 0; z < g.z; ++z)
+        for (int y = 0; y < g.y; ++y)
+            for (int x = 0; x < g.x; ++x) {
+                int best = 1 << 20;
+                for (int k = 0; k < int(occupied.size()); ++k) {
+                    if (!occupied[std::size_t(k)]) continue;
+                    int ox = k % g.x, oy = (k / g.x) % g.y, oz = k / (g.x * g.y);
+                    best = std::min(best, std::max({std::abs(x - ox), std::abs(y - oy), std::abs(z - oz)}));
+                }
+                EXPECT_EQ(int(d[at(x, y, z)]), best) << x << " " << y << " " << z;
+            }
+    EXPECT_EQ(d[at(1, 1, 1)], 0);
+    EXPECT_EQ(d[at(4, 4, 4)], 3);  // (1, 1, 1) is 3 away, (6, 0, 4) 4 and (9, 5, 3) 5
+    // Nothing occupied: every brick as far as the cap; and the cap on a long row.
+    EXPECT_EQ(emptyDistance({0, 0, 0}, {3, 1, 1}), (std::vector<std::uint8_t>{255, 255, 255}));
+    std::vector<std::uint8_t> row(300, 0);
+    row[0] = 1;
+    std::vector<std::uint8_t> r = emptyDistance(row, {300, 1, 1});
+    EXPECT_EQ(r[1], 1);
+    EXPECT_EQ(r[254], 254);
+    EXPECT_EQ(r[255], 255);
+    EXPECT_EQ(r[299], 255);
+    EXPECT_THROW(emptyDistance({1, 0}, {2, 2, 1}), Error);
+}
+
 }  // namespace lucent::test
