@@ -1,5 +1,7 @@
 #include "core/shadinguniforms.h"
 
+#include <cmath>
+
 #include "core/camera.h"
 #include "core/gl/glprogram.h"
 #include "core/light.h"
@@ -50,6 +52,13 @@ void addShadingDefines(std::map<std::string, std::string>& defines, const Light&
     if (!directional && light.attenuation == glm::vec3(1.0f, 0.0f, 0.0f))
         defines["LIGHT_UNATTENUATED"] = "1";
     defines["CAMERA_ORTHOGRAPHIC"] = camera.projection == Camera::Projection::Orthographic ? "1" : "0";
+}
+
+void addShininessDefine(std::map<std::string, std::string>& defines, float shininess) {
+    if (!(shininess >= 0.0f && shininess <= 1023.0f) || shininess != std::floor(shininess)) return;
+    int bits = 0;
+    for (int k = int(shininess); k > 0; k >>= 1) ++bits;
+    defines["SHININESS_BITS"] = std::to_string(bits);
 }
 
 void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial& material,

@@ -39,6 +39,12 @@ void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 di
 /// both sides of a branch on a uniform). Without them the shader reads the uniforms.
 void addShadingDefines(std::map<std::string, std::string>& defines, const Light& light,
                        const Camera& camera);
+/// SHININESS_BITS for lib/shading.glsl where the shininess is an integer in [0, 1023]: the
+/// number of its binary digits (0 for 0). The specular power is then taken by squarings and
+/// a multiply per set bit, exact to float rounding and cheaper than llvmpipe's pow; the bits
+/// themselves stay a uniform, so one program serves every exponent of the same length (at
+/// most 11 programs however the shininess is dragged). Nothing for other shininesses (pow).
+void addShininessDefine(std::map<std::string, std::string>& defines, float shininess);
 /// The light, the material and the view of lib/shading.glsl.
 void setShadingUniforms(Program& program, const Light& light, const ShadingMaterial& material,
                         const Camera& camera);

@@ -67,6 +67,7 @@ std::map<std::string, std::string> Raycaster::shaderDefines() const {
     d["SHADE_AMBIENT"] = ambient.get() ? "1" : "0";
     d["SHADE_DIFFUSE"] = diffuse.get() ? "1" : "0";
     d["SHADE_SPECULAR"] = specular.get() && ks.get() > 0.0f ? "1" : "0";
+    if (d["SHADE_SPECULAR"] == "1") addShininessDefine(d, shininess.get());
     addShadingDefines(d, light.get(), camera.get());
     if (lighting.get() == "distant") d["SHADE_DISTANT"] = "1";
     if (shadows.get() != "none") d["SHADOW_MODE"] = shadowModeDefine(shadows.get());

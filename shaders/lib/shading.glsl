@@ -60,11 +60,20 @@ vec3 shadeViewDirection = vec3(0.0);
 vec3 shadeDistantView = vec3(0.0), shadeDistantLight = vec3(0.0), shadeDistantHalf = vec3(0.0);
 float shadeDistantAttenuation = 0.0;
 #endif
+// SHININESS_BITS n (core/shadinguniforms.h addShininessDefine): the shininess is an integer
+// of n binary digits, whose bits are read here once per invocation for specularPow().
+#if defined(SHININESS_BITS) && SHININESS_BITS > 0
+bool shadeShininessBit[SHININESS_BITS];
+#endif
 void beginShading() {
     shadeAmbient = hoisted(ambientTerm);
     shadeDiffuse = hoisted(diffuseTerm);
     shadeSpecular = hoisted(specularTerm);
     shadeShininess = hoisted(shininess);
+#if defined(SHININESS_BITS) && SHININESS_BITS > 0
+    int shininessBits = int(shadeShininess);
+    for (int k = 0; k < SHININESS_BITS; ++k) shadeShininessBit[k] = ((shininessBits >> k) & 1) != 0;
+#endif
     shadeLight = hoisted(lightPosition);
     shadeAttenuation = hoisted(lightAttenuation);
     shadeEye = hoisted(eyePosition);
@@ -126,6 +135,52 @@ void beginShadingRay() {}
 
 // x^s with x^0 = 1 for every x, including 0 (pow(0, 0) is undefined in GLSL).
 float safePow(float x, float s) { return s == 0.0 ? 1.0 : pow(max(x, 0.0), s); }
+
+// x^shininess for the specular term. With SHININESS_BITS, by squaring: x^(2^k) for each set
+// bit k multiplied in, the same value as safePow but for float rounding (llvmpipe's pow is
+// exp2(s log2 x) in polynomial approximations), in an eighth of its instructions.
+float specularPow(float x) {
+#ifdef SHININESS_BITS
+    x = max(x, 0.0);
+    float r = 1.0;
+#if SHININESS_BITS > 0
+    r = shadeShininessBit[0] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 1
+    x *= x; r *= shadeShininessBit[1] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 2
+    x *= x; r *= shadeShininessBit[2] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 3
+    x *= x; r *= shadeShininessBit[3] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 4
+    x *= x; r *= shadeShininessBit[4] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 5
+    x *= x; r *= shadeShininessBit[5] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 6
+    x *= x; r *= shadeShininessBit[6] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 7
+    x *= x; r *= shadeShininessBit[7] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 8
+    x *= x; r *= shadeShininessBit[8] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 9
+    x *= x; r *= shadeShininessBit[9] ? x : 1.0;
+#endif
+#if SHININESS_BITS > 10
+#error "SHININESS_BITS: at most 10 (shininess up to 1023)"
+#endif
+    return r;
+#else
+    return safePow(x, shadeShininess);
+#endif
+}
 
 // What the light does at a surface sample (docs/shading-model.md): the view vector V, the
 // normal N (two-sided: turned toward V), the unit vector L toward the light (N where the light
@@ -197,7 +252,7 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
     vec3 h = V + L;
     vec3 H = length(h) < 1e-6 ? N : normalize(h);
 #endif
-    color += att * shadeSpecular * safePow(dot(N, H), shadeShininess) * open;
+    color += att * shadeSpecular * specularPow(dot(N, H)) * open;
 #endif
     return color;
 }

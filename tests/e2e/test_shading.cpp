@@ -7,6 +7,7 @@
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
 #include "core/reference/gradienterror.h"
+#include "core/shadinguniforms.h"
 #include "processors/gradientprecompute.h"
 #include "tests/e2e/testscene.h"
 
@@ -424,6 +425,52 @@ TEST(ShadingTest, DirectionalLightWithoutDirectionLightsAlongTheNormal) {
     EXPECT_EQ(m.nanPixels, 0u);
     EXPECT_GT(compareImages(s.gpu->image, alongX).rmse, 0.02) << "lit along the normal, not along x";
     EXPECT_LT(m.rmse, 3.0 * alongXError + 1e-4);
+}
+
+// An integer shininess takes the specular power by squaring (SHININESS_BITS, the exponent's
+// number of binary digits; its bits stay a uniform): the image is pow's but for float
+// rounding, for two exponents of one program, and close to the reference. Shininesses that
+// are not integers in [0, 1023] keep pow.
+TEST(ShadingTest, IntegerShininessTakesTheSpecularPowerBySquaring) {
+    SideBySide s(sphereSource(32));
+    phongSphere(s);
+    s.eep->camera.fromString("eye=1.2 1.6 2.4;center=0 0 0;up=0 1 0;fovy=40");
+    s.rc->light.fromString("type=point;position=2 3 2;ambient=0.1 0.1 0.1;diffuse=0.5 0.5 0.5;"
+                           "specular=0.9 0.9 0.9");
+    s.rc->ks.set(1.0f);
+    auto render = [&](float shininess, const char* bits) {
+        s.rc->shininess.set(shininess);
+        auto d = s.rc->shaderDefines();
+        if (bits) {
+            EXPECT_EQ(d.count("SHININESS_BITS"), 1u) << shininess;
+            if (d.count("SHININESS_BITS")) EXPECT_EQ(d.at("SHININESS_BITS"), bits) << shininess;
+        } else {
+            EXPECT_EQ(d.count("SHININESS_BITS"), 0u) << shininess;
+        }
+        s.configureGpu();
+        s.run();
+        return s.gpu->image;
+    };
+    for (float n : {25.0f, 22.0f}) {
+        const Image squared = render(n, "5");
+        const Image pow = render(std::nextafter(n, 100.0f), nullptr);
+        ImageMetrics m = compareImages(squared, pow);
+        EXPECT_LT(m.maxAbs, 1e-3) << n;
+        EXPECT_LT(compareImages(squared, s.cpu->image).rmse, 0.02) << n;
+    }
+    EXPECT_GT(compareImages(render(25.0f, "5"), render(22.0f, "5")).rmse, 1e-3)
+        << "the bits are the exponent's";
+    for (auto [n, bits] : std::initializer_list<std::pair<float, const char*>>{
+             {0.0f, "0"}, {1.0f, "1"}, {2.0f, "2"}, {1000.0f, "10"}, {1023.0f, "10"},
+             {1024.0f, nullptr}, {2.5f, nullptr}, {-1.0f, nullptr}, {NAN, nullptr}}) {
+        std::map<std::string, std::string> d;
+        addShininessDefine(d, n);
+        if (bits) EXPECT_EQ(d.count("SHININESS_BITS") ? d.at("SHININESS_BITS") : "-", bits) << n;
+        else EXPECT_EQ(d.count("SHININESS_BITS"), 0u) << n;
+    }
+    s.rc->shininess.set(25.0f);
+    s.rc->ks.set(0.0f);  // no specular term: no exponent
+    EXPECT_EQ(s.rc->shaderDefines().count("SHININESS_BITS"), 0u);
 }
 
 // A point light of attenuation (1, 0, 0) divides by 1 at every sample, so the Raycaster
