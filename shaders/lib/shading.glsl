@@ -62,15 +62,15 @@ float shadeDistantAttenuation = 0.0;
 #endif
 // SHININESS_BITS n (core/shadinguniforms.h addShininessDefine): the shininess is an integer
 // of n binary digits, whose bits are read here once per invocation for specularPow().
-#if defined(SHININESS_BITS) && SHININESS_BITS > 0
-bool shadeShininessBit[SHININESS_BITS];
+#ifdef SHININESS_BITS
+bool shadeShininessBit[SHININESS_BITS > 0 ? SHININESS_BITS : 1];
 #endif
 void beginShading() {
     shadeAmbient = hoisted(ambientTerm);
     shadeDiffuse = hoisted(diffuseTerm);
     shadeSpecular = hoisted(specularTerm);
     shadeShininess = hoisted(shininess);
-#if defined(SHININESS_BITS) && SHININESS_BITS > 0
+#ifdef SHININESS_BITS
     int shininessBits = int(shadeShininess);
     for (int k = 0; k < SHININESS_BITS; ++k) shadeShininessBit[k] = ((shininessBits >> k) & 1) != 0;
 #endif
@@ -143,39 +143,15 @@ float specularPow(float x) {
 #ifdef SHININESS_BITS
     x = max(x, 0.0);
     float r = 1.0;
-#if SHININESS_BITS > 0
-    r = shadeShininessBit[0] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 1
-    x *= x; r *= shadeShininessBit[1] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 2
-    x *= x; r *= shadeShininessBit[2] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 3
-    x *= x; r *= shadeShininessBit[3] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 4
-    x *= x; r *= shadeShininessBit[4] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 5
-    x *= x; r *= shadeShininessBit[5] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 6
-    x *= x; r *= shadeShininessBit[6] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 7
-    x *= x; r *= shadeShininessBit[7] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 8
-    x *= x; r *= shadeShininessBit[8] ? x : 1.0;
-#endif
-#if SHININESS_BITS > 9
-    x *= x; r *= shadeShininessBit[9] ? x : 1.0;
-#endif
 #if SHININESS_BITS > 10
 #error "SHININESS_BITS: at most 10 (shininess up to 1023)"
 #endif
+    // A constant trip count: NIR unrolls it (callgrind counts the same instructions as for
+    // the chain written out).
+    for (int k = 0; k < SHININESS_BITS; ++k) {
+        if (k > 0) x *= x;
+        r *= shadeShininessBit[k] ? x : 1.0;
+    }
     return r;
 #else
     return safePow(x, shadeShininess);
