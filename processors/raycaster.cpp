@@ -156,6 +156,15 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     if (in.gradients && in.gradients->carriesValue && defines.count("SHADING"))
         defines["GRADIENT_CARRIES_VALUE"] = "1";
     if (defines.count("SKIP_EMPTY") && skipsEndsOnly()) defines["SKIP_ENDS"] = "1";
+    // A sampling rate of 2^m: whole steps of 2^-m voxels from the entry and one partial step
+    // at the end, so that a whole step's opacity correction is m square roots instead of a
+    // pow (raycaster.frag FIXED_STEP; 10 % of an unshaded frame). Only where no ray can reach
+    // the shader's sample limit, which would stretch the steps (never for a real volume).
+    int exponent = 0;
+    const float rate = samplingRate.get();
+    if (std::frexp(rate, &exponent) == 0.5f && exponent - 1 >= -6 && exponent - 1 <= 6 &&
+        glm::length(glm::vec3(in.volume->dims())) * rate < float(1 << 19))
+        defines["FIXED_STEP"] = std::to_string(exponent - 1);
     return defines;
 }
 
@@ -248,7 +257,9 @@ void Raycaster::process(ProcessContext& ctx) {
     else target_->resize(in.size);
 
     updateOccupancy(in);  // before the defines: emptySpaceMode auto looks at it
-    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", definesFor(in)});
+    const auto defines = definesFor(in);
+    auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", defines});
+    ctx.stats["fixedStep"] = defines.count("FIXED_STEP") ? 1.0 : 0.0;
     setUniforms(*program, in);
     bindInputs(in);
     resetSampleCounter();

@@ -330,6 +330,40 @@ float unitBoxExit(vec3 o, vec3 d) {
 }
 #endif
 
+// FIXED_STEP m (Raycaster::definesFor: the sampling rate is 2^m): the samples lie a whole step
+// of 2^-m voxels apart from the entry, and what is left of the ray after the last whole step
+// is one partial step, sampled after the loop. Every whole step's opacity correction is then
+// m square roots instead of a pow (lib/compositing.glsl). Not for rays that look for a hit
+// (RAY_SPAWN), whose search and bisection keep the even division.
+#if RAY_SPAWN
+#undef FIXED_STEP
+#endif
+
+// The sample at p: the value, its classification, and (GRADIENT_CARRIES_VALUE) the gradient
+// volume's texel that holds both the value and the gradient (core/gradientvolume.h).
+vec4 classifyAt(vec3 p, out vec4 texel, out float intensity) {
+#if GRADIENT_CARRIES_VALUE
+    texel = texture(gradientVolume, p);  // one fetch for the value and the gradient
+    intensity = texel.w * sampleToTF.x + sampleToTF.y;
+#else
+    texel = vec4(0.0);
+    intensity = sampleIntensity(volume, p);
+#endif
+    return classify(transferFunction, intensity);
+}
+
+#if SHADING
+// The sample's color shaded at p (ray parameter s, world position x).
+vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x) {
+#if GRADIENT_CARRIES_VALUE
+    vec3 g = precomputedGradient(texel, intensity);  // the texel already fetched
+#else
+    vec3 g = gradientAt(p, intensity);
+#endif
+    return shade(rgb, p, s, x, g);
+}
+#endif
+
 // Reads the uniforms the sampling loop uses once per ray (lib/hoisting.glsl): llvmpipe would
 // read them again at every sample.
 void beginRay() {
@@ -418,9 +452,20 @@ void main() {
 #if RAY_INPUT
     vec4 env = environment(dir);
 #endif
-    int n = int(clamp(ceil(lengthVoxels * samplingRate), 1.0, float(MAX_SAMPLES)));
     float rayErtThreshold = hoisted(ertThreshold);
+    // Sample i sits at ray parameter (i + 0.5) / perUnit, at the centre of its step.
+#ifdef FIXED_STEP
+    // n whole steps of 1 / samplingRate voxels, then a partial one of lastStep voxels.
+    float perUnit = lengthVoxels * samplingRate;
+    int n = int(min(floor(perUnit), float(MAX_SAMPLES)));
+    float stepVoxels = 1.0 / samplingRate;  // exact: a power of two
+    float lastStep = (perUnit - float(n)) * stepVoxels;
+#else
+    // n equal steps.
+    int n = int(clamp(ceil(lengthVoxels * samplingRate), 1.0, float(MAX_SAMPLES)));
+    float perUnit = float(n);
     float stepVoxels = lengthVoxels / float(n);
+#endif
 
     vec4 acc = vec4(0.0);
     bool hit = false;
@@ -430,7 +475,7 @@ void main() {
     // the same either way.
     int first = 0, end = n;
 #if SKIP_ENDS
-    skipEmptyEnds(start, dir, n, first, end);
+    skipEmptyEnds(start, dir, n, perUnit, first, end);
 #endif
     int taken = end;
 #if SHADING
@@ -463,8 +508,8 @@ void main() {
     float across = 0.0;         // and of the first sample across
 #endif
     for (int i = first; i < end; ++i) {
-        // Midpoint rule: sample i sits at the centre of its segment.
-        float s = (float(i) + 0.5) / float(n);
+        // Midpoint rule: sample i sits at the centre of its step.
+        float s = (float(i) + 0.5) / perUnit;
         vec3 p = start + dir * s;
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
         // Code in the loop costs llvmpipe on every iteration, taken or not: this test and jump
@@ -480,9 +525,9 @@ void main() {
             if (emptyRegion(p, lo, hi)) {
                 // Every sample up to where the ray leaves the empty box is transparent: go
                 // on with the first sample beyond, on the same sample grid.
-                int last = lastSampleInBrick(boxExit(start, dir, lo, hi) * float(n), i, n);
+                int last = lastSampleInBrick(boxExit(start, dir, lo, hi) * perUnit, i, n);
 #if RAY_SPAWN
-                if (!spawned) previous = (float(last) + 0.5) / float(n);
+                if (!spawned) previous = (float(last) + 0.5) / perUnit;
 #endif
                 // Only the samples the ray has: a brick at the volume's far edge may reach
                 // beyond its last one.
@@ -492,14 +537,9 @@ void main() {
             }
         }
 #endif
-#if GRADIENT_CARRIES_VALUE
-        // One fetch for the value and the gradient (core/gradientvolume.h).
-        vec4 texel = texture(gradientVolume, p);
-        float intensity = texel.w * sampleToTF.x + sampleToTF.y;
-#else
-        float intensity = sampleIntensity(volume, p);
-#endif
-        vec4 c = classify(transferFunction, intensity);
+        vec4 texel;
+        float intensity;
+        vec4 c = classifyAt(p, texel, intensity);
 #if RAY_SPAWN
         // Only note the hit here: its refinement and the secondary rays come after the
         // loop, once per pixel, outside the loop's divergent control flow.
@@ -524,20 +564,42 @@ void main() {
                 hit = true;
             }
 #if SHADING
-#if GRADIENT_CARRIES_VALUE
-            vec3 g = precomputedGradient(texel, intensity);  // the texel already fetched
+            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, worldStart + worldDir * s);
+#endif
+#ifdef FIXED_STEP
+            compositeFrontToBack(acc, correctOpacityFixed(c));
 #else
-            vec3 g = gradientAt(p, intensity);
-#endif
-            c.rgb = shade(c.rgb, p, s, worldStart + worldDir * s, g);
-#endif
             compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
+#endif
             if (acc.a >= rayErtThreshold) {
                 taken = i + 1;
                 break;
             }
         }
     }
+    int partial = 0;  // the partial step's sample, where it is taken (COUNT_SAMPLES)
+#ifdef FIXED_STEP
+    // The partial step at the ray's end, at its centre, unless the ray stopped before. The
+    // samples that skipping left out before it are transparent, so it composites behind them.
+    if (lastStep > 0.0 && !(acc.a >= rayErtThreshold)) {
+        float s = 0.5 * (float(n) / perUnit + 1.0);
+        vec3 p = start + dir * s;
+        vec4 texel;
+        float intensity;
+        vec4 c = classifyAt(p, texel, intensity);
+        if (c.a > 0.0) {
+            if (!hit) {
+                firstP = p;
+                hit = true;
+            }
+#if SHADING
+            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, worldStart + worldDir * s);
+#endif
+            compositeFrontToBack(acc, correctOpacity(c, lastStep));
+        }
+        partial = 1;
+    }
+#endif
 #if RAY_SPAWN
     float through = 1.0;  // the weight of what lies behind the hit
     if (spawned) {
@@ -566,7 +628,7 @@ void main() {
     }
 #endif
 #ifdef COUNT_SAMPLES
-    countSamples(uint(max(taken - skipped, 0)));
+    countSamples(uint(max(taken - skipped, 0) + partial));
 #endif
     vec4 result = overBackground(acc, env);
 #if RAY_SPAWN

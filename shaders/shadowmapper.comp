@@ -51,7 +51,7 @@ void main() {
         float above = -1.0; // the first sample's depth at or above it
         int first = 0, end = n;
 #if defined(SKIP_EMPTY) && SKIP_ENDS
-        skipEmptyEnds(o + s0 * d, (s1 - s0) * d, n, first, end);
+        skipEmptyEnds(o + s0 * d, (s1 - s0) * d, n, float(n), first, end);
         if (first > 0) below = s0 + (float(first - 1) + 0.5) * ds;  // a transparent sample
 #endif
         for (int i = first; i < end; ++i) {

@@ -10,6 +10,19 @@ vec4 correctOpacity(vec4 c, float stepVoxels) {
     return c;
 }
 
+// The same for a whole step of 2^-FIXED_STEP voxels (raycaster.frag, FIXED_STEP m: the
+// sampling rate is 2^m): (1 - a)^(2^-m) by m square roots, or by -m squarings for m < 0,
+// where pow would take exp2 and log2 at every sample.
+#ifdef FIXED_STEP
+vec4 correctOpacityFixed(vec4 c) {
+    float t = 1.0 - clamp(c.a, 0.0, 1.0);
+    for (int k = 0; k < FIXED_STEP; ++k) t = sqrt(t);
+    for (int k = 0; k < -(FIXED_STEP); ++k) t *= t;
+    c.a = 1.0 - t;
+    return c;
+}
+#endif
+
 // acc is premultiplied: C += (1 - A) a c, A += (1 - A) a.
 void compositeFrontToBack(inout vec4 acc, vec4 s) {
     float w = (1.0 - acc.a) * s.a;

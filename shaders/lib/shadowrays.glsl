@@ -78,7 +78,7 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     // at its ends only where they do (SKIP_ENDS: raycaster.frag).
     bool skip = !opaque || shadowRayThreshold > 0.0;
 #if SKIP_ENDS
-    if (skip) skipEmptyEnds(o, u * len, n, first, end);
+    if (skip) skipEmptyEnds(o, u * len, n, float(n), first, end);
 #endif
 #endif
     for (int i = first; i < end; ++i) {

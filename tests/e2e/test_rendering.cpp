@@ -11,20 +11,40 @@ using namespace lucent::test;
 
 
 // A constant medium of opacity a per voxel length: after L voxels A = 1 - (1 - a)^L
-// (Beer-Lambert), whatever the sampling rate, thanks to opacity correction.
+// (Beer-Lambert), whatever the sampling rate, thanks to opacity correction: head on (16
+// voxels) and along a face's diagonal (16 sqrt 2 voxels). A rate of 2^m takes whole steps of
+// 2^-m voxels and one partial step at the ray's end (FIXED_STEP): along the diagonal no rate
+// ends on a whole step, and without the partial step A would miss (1 - a)^(remainder), up
+// to 1e-2 here. Other rates (3, 7, 2.0000002) divide the ray evenly, into as many samples.
 TEST(RaycasterTest, ConstantMediumFollowsBeerLambert) {
     Scene s(constantVolume(16, 128));
     s.net->setImageSize({33, 33});
     s.tf->keys.fromString("0 1 1 1 0.1; 1 1 1 1 0.1");
     s.rc->ertThreshold.set(1.0f);
-    s.eep->camera.fromString("eye=0 0 5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2.5");
-    const double expected = 1.0 - std::pow(0.9, 16.0);
-    for (float rate : {0.5f, 1.0f, 2.0f, 7.0f}) {
-        s.rc->samplingRate.set(rate);
-        s.run();
-        EXPECT_NEAR(s.grab->image.at(16, 16, 0), expected, 2e-5) << "rate " << rate;
-        EXPECT_EQ(s.grab->image.at(16, 16, 3), 1.0f);
+    const std::pair<const char*, double> views[] = {
+        {"eye=0 0 5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2.5", 16.0},
+        {"eye=5 5 0;center=0 0 0;up=0 0 1;projection=orthographic;orthoHeight=2.5", 16.0 * std::sqrt(2.0)}};
+    for (auto [camera, length] : views) {
+        s.eep->camera.fromString(camera);
+        const double expected = 1.0 - std::pow(0.9, length);
+        for (float rate : {0.25f, 0.5f, 1.0f, 2.0f, 4.0f, 8.0f, 3.0f, 7.0f, 2.0000002f}) {
+            s.rc->samplingRate.set(rate);
+            auto rep = s.run();
+            const bool fixed = rate == 0.25f || rate == 0.5f || rate == 1.0f || rate == 2.0f ||
+                               rate == 4.0f || rate == 8.0f;
+            EXPECT_EQ(rep.find("raycaster")->stats.at("fixedStep"), fixed ? 1.0 : 0.0) << rate;
+            EXPECT_NEAR(s.grab->image.at(16, 16, 0), expected, 2e-5) << length << " rate " << rate;
+            EXPECT_EQ(s.grab->image.at(16, 16, 3), 1.0f);
+        }
     }
+    // Whole steps and the partial one are as many samples as the even division takes.
+    s.rc->countSamples.set(true);
+    s.rc->samplingRate.set(2.0f);
+    const double fixedSamples = s.run().find("raycaster")->stats.at("samples");
+    s.rc->samplingRate.set(2.0000002f);
+    const double evenSamples = s.run().find("raycaster")->stats.at("samples");
+    EXPECT_EQ(fixedSamples, evenSamples);
+    EXPECT_GT(fixedSamples, 0.0);
 }
 
 // From the centre of the volume, a ray straight ahead crosses half of it.
