@@ -61,6 +61,15 @@ void addShininessDefine(std::map<std::string, std::string>& defines, float shini
     defines["SHININESS_BITS"] = std::to_string(bits);
 }
 
+std::optional<int> fixedStepExponent(float rate) {
+    int exponent = 0;
+    // frexp: rate = mantissa 2^exponent with the mantissa in [0.5, 1).
+    if (!(rate > 0.0f) || std::frexp(rate, &exponent) != 0.5f) return std::nullopt;
+    const int m = exponent - 1;
+    if (m < -6 || m > 6) return std::nullopt;
+    return m;
+}
+
 void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial& material,
                         const Camera& cam) {
     program.setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);

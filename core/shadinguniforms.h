@@ -3,6 +3,7 @@
 // lightspace.glsl: every raycaster that includes them (the built-in Raycaster, plugins) and
 // every shadow processor sets their uniforms through these.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,12 @@ void setShadingUniforms(Program& program, const Light& light, const ShadingMater
 /// Every sample is then lit alike but for its normal, as VTK's fixed-point mapper shades.
 void setDistantShadingUniforms(Program& program, const Light& light, const Camera& camera,
                                const glm::vec3& centre);
+
+/// m where `rate` is exactly 2^m with m in [-6, 6], else nothing: the sampling rates (samples
+/// per voxel length) whose rays take whole steps of 2^-m voxels and one partial step at the end
+/// (FIXED_STEP in raycaster.frag, SHADOW_FIXED_STEP in lib/shadowrays.glsl), so that a whole
+/// step's opacity correction is m square roots instead of a pow.
+std::optional<int> fixedStepExponent(float rate);
 
 struct ShadowRaySettings {
     float rate = 1.0f;       // samples per voxel length

@@ -158,13 +158,17 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     if (defines.count("SKIP_EMPTY") && skipsEndsOnly()) defines["SKIP_ENDS"] = "1";
     // A sampling rate of 2^m: whole steps of 2^-m voxels from the entry and one partial step
     // at the end, so that a whole step's opacity correction is m square roots instead of a
-    // pow (raycaster.frag FIXED_STEP; 10 % of an unshaded frame). Only where no ray can reach
+    // pow (raycaster.frag FIXED_STEP; 9 % of an unshaded frame). Only where no ray can reach
     // the shader's sample limit, which would stretch the steps (never for a real volume).
-    int exponent = 0;
-    const float rate = samplingRate.get();
-    if (std::frexp(rate, &exponent) == 0.5f && exponent - 1 >= -6 && exponent - 1 <= 6 &&
-        glm::length(glm::vec3(in.volume->dims())) * rate < float(1 << 19))
-        defines["FIXED_STEP"] = std::to_string(exponent - 1);
+    const float diagonal = glm::length(glm::vec3(in.volume->dims()));
+    if (auto m = fixedStepExponent(samplingRate.get());
+        m && diagonal * samplingRate.get() < float(1 << 19))
+        defines["FIXED_STEP"] = std::to_string(*m);
+    // The same for the shadow rays (lib/shadowrays.glsl, SHADOW_FIXED_STEP).
+    if (auto m = fixedStepExponent(shadowSamplingRate.get());
+        m && (shadows.get() == "opaqueRays" || shadows.get() == "alphaRays") && defines.count("SHADING") &&
+        diagonal * shadowSamplingRate.get() < float(1 << 15))
+        defines["SHADOW_FIXED_STEP"] = std::to_string(*m);
     return defines;
 }
 

@@ -62,14 +62,38 @@ bool shadowRay(vec3 p, out vec3 start, out vec3 u, out float lengthVoxels) {
     return lengthVoxels > 0.0;
 }
 
+// (1 - a)^dt for a whole shadow-ray step: with SHADOW_FIXED_STEP m, dt = 2^-m and the power
+// is m square roots (or -m squarings), where pow would take exp2 and log2.
+float shadowStepTransmittance(float a, float dt) {
+    float t = max(1.0 - a, 0.0);
+#ifdef SHADOW_FIXED_STEP
+    for (int k = 0; k < SHADOW_FIXED_STEP; ++k) t = sqrt(t);
+    for (int k = 0; k < -(SHADOW_FIXED_STEP); ++k) t *= t;
+    return t;
+#else
+    return pow(t, dt);
+#endif
+}
+
 // The light's visibility along p's shadow ray (midpoint rule). opaque: 0 once a sample
 // reaches shadowThreshold, else 1. Otherwise the transmittance prod (1 - a_i)^dt.
+// SHADOW_FIXED_STEP m (the shadow rays' rate is 2^m: Raycaster::definesFor, ShadowVolume):
+// whole steps of 2^-m voxels, then one partial step at the end, as FIXED_STEP divides the
+// primary rays (raycaster.frag); otherwise n equal steps.
 float shadowRayVisibility(vec3 p, bool opaque) {
     vec3 o, u;
     float len;
     if (!shadowRay(p, o, u, len)) return 1.0;
+#ifdef SHADOW_FIXED_STEP
+    int n = int(min(floor(len * shadowRayRate), float(MAX_SHADOW_SAMPLES)));
+    float dt = 1.0 / shadowRayRate;  // exact: a power of two
+    float lastDt = len - float(n) * dt;
+    float perUnit = len * shadowRayRate;  // samples per unit of u * len
+#else
     int n = int(clamp(ceil(len * shadowRayRate), 1.0, float(MAX_SHADOW_SAMPLES)));
     float dt = len / float(n);
+    float perUnit = float(n);
+#endif
     float T = 1.0;
     int first = 0, end = n;
 #ifdef SKIP_EMPTY
@@ -78,7 +102,7 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     // at its ends only where they do (SKIP_ENDS: raycaster.frag).
     bool skip = !opaque || shadowRayThreshold > 0.0;
 #if SKIP_ENDS
-    if (skip) skipEmptyEnds(o, u * len, n, float(n), first, end);
+    if (skip) skipEmptyEnds(o, u * len, n, perUnit, first, end);
 #endif
 #endif
     for (int i = first; i < end; ++i) {
@@ -94,9 +118,20 @@ float shadowRayVisibility(vec3 p, bool opaque) {
         if (opaque) {
             if (a >= shadowRayThreshold) return 0.0;
         } else if (a > 0.0) {
-            T *= pow(max(1.0 - a, 0.0), dt);
+            T *= shadowStepTransmittance(a, dt);
             if (T < SHADOW_MIN_TRANSMITTANCE) break;
         }
     }
+#ifdef SHADOW_FIXED_STEP
+    // The partial step, at its centre, unless the light is already dimmed out.
+    if (lastDt > 0.0 && !(T < SHADOW_MIN_TRANSMITTANCE)) {
+        float a = classify(transferFunction, sampleIntensity(volume, o + u * (float(n) * dt + 0.5 * lastDt))).a;
+        if (opaque) {
+            if (a >= shadowRayThreshold) return 0.0;
+        } else if (a > 0.0) {
+            T *= pow(max(1.0 - a, 0.0), lastDt);
+        }
+    }
+#endif
     return T;
 }

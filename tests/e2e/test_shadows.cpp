@@ -12,6 +12,8 @@
 #include "core/gl/shadermanager.h"
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
+#include "core/shadinguniforms.h"
+#include "core/transferfunction.h"
 #include "tests/common/referencecacheenv.h"
 #include "tests/e2e/testscene.h"
 #include "processors/deepshadowmapper.h"
@@ -208,6 +210,52 @@ TEST(ShadowMapTest, LookupIsTheBoxFilterOfClampedTexels) {
                                   << c.x << ", " << c.y << "): " << have << ", expected " << want;
             }
         EXPECT_EQ(mismatches, 0) << "radius " << r;
+    }
+    EXPECT_EQ(gl->checkErrors(), "");
+    shaders.clear();
+}
+
+// An alpha shadow ray through a constant medium of opacity a per voxel leaves
+// (1 - a)^L of the light after L voxels, whatever the division of the ray: whole steps of
+// 2^-m voxels and a partial one at the end (SHADOW_FIXED_STEP, rates 1/4 to 4) or equal
+// steps (rate 3). The heights are no whole number of steps below the face toward the
+// light, so the test fails without the partial step.
+TEST(ShadowRaysTest, AlphaRaysFollowBeerLambertInEveryStepDivision) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
+                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    const int n = 16;
+    std::vector<std::uint8_t> voxels(std::size_t(n * n * n), 128);
+    Texture3D volumeTexture(glm::ivec3(n), GL_R8, GL_RED, GL_UNSIGNED_BYTE, voxels.data());
+    TransferFunction tf;
+    tf.setKeys({{0.0f, {1, 1, 1, 0.1f}}, {1.0f, {1, 1, 1, 0.1f}}});
+    const glm::ivec2 grid(8, 8);
+    Texture2D result(grid, GL_R32F);
+    for (float rate : {0.25f, 0.5f, 1.0f, 4.0f, 3.0f}) {
+        ProgramSpec spec;
+        spec.compute = "shadowray.comp";
+        if (auto m = fixedStepExponent(rate)) spec.defines = {{"SHADOW_FIXED_STEP", std::to_string(*m)}};
+        EXPECT_EQ(spec.defines.empty(), rate == 3.0f);
+        auto program = shaders.program(spec);
+        program->use();
+        program->setUniform("volumeDims", glm::vec3(float(n)));
+        program->setUniform("volumeToTF", glm::vec2(1.0f, 0.0f));
+        program->setUniform("shadowLightIsPoint", 0);
+        program->setUniform("shadowLight", glm::vec3(0.0f, 0.0f, 1.0f));
+        program->setUniform("shadowRate", rate);
+        program->setUniform("shadowThreshold", 0.5f);
+        program->setUniform("shadowBias", 0.0f);
+        volumeTexture.bind(2);
+        tf.texture().bind(3);
+        glBindImageTexture(0, result.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+        program->dispatch(1, 1);
+        glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+        const std::vector<float> got = result.readFloats(1);
+        for (int k = 0; k < grid.x * grid.y; ++k) {
+            const double z = 0.013 + 0.9 * double(k) / double(grid.x * grid.y);
+            const double want = std::pow(0.9, (1.0 - z) * n);
+            EXPECT_NEAR(got[std::size_t(k)], want, 3e-5) << "rate " << rate << ", z " << z;
+        }
     }
     EXPECT_EQ(gl->checkErrors(), "");
     shaders.clear();
