@@ -44,6 +44,24 @@ BrickRanges computeBrickRanges(const Volume& volume, int brickSize) {
     return r;
 }
 
+BrickRanges coarsenBrickRanges(const BrickRanges& fine) {
+    BrickRanges r;
+    r.brickSize = 2 * fine.brickSize;
+    r.bricks = (fine.bricks + 1) / 2;
+    r.range.assign(std::size_t(r.bricks.x) * std::size_t(r.bricks.y) * std::size_t(r.bricks.z),
+                   glm::vec2(INFINITY, -INFINITY));
+    for (int z = 0; z < fine.bricks.z; ++z)
+        for (int y = 0; y < fine.bricks.y; ++y)
+            for (int x = 0; x < fine.bricks.x; ++x) {
+                const glm::vec2 f = fine.range[(std::size_t(z) * std::size_t(fine.bricks.y) + std::size_t(y)) *
+                                                   std::size_t(fine.bricks.x) + std::size_t(x)];
+                glm::vec2& c = r.range[(std::size_t(z / 2) * std::size_t(r.bricks.y) + std::size_t(y / 2)) *
+                                           std::size_t(r.bricks.x) + std::size_t(x / 2)];
+                c = glm::vec2(std::min(c.x, f.x), std::max(c.y, f.y));
+            }
+    return r;
+}
+
 std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const TransferFunction& tf,
                                          double isoValue, double margin) {
     constexpr int n = TransferFunction::kTableSize;
@@ -105,6 +123,25 @@ std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupie
     return distance;
 }
 
+std::vector<std::uint8_t> subBrickMasks(const std::vector<std::uint8_t>& subOccupied,
+                                        glm::ivec3 subBricks, glm::ivec3 bricks) {
+    const std::size_t count = std::size_t(subBricks.x) * std::size_t(subBricks.y) * std::size_t(subBricks.z);
+    if (subOccupied.size() != count || (subBricks + 1) / 2 != bricks)
+        throw Error("subBrickMasks: " + std::to_string(subOccupied.size()) + " sub-bricks for a grid of " +
+                    formatSize(subBricks) + " under " + formatSize(bricks));
+    std::vector<std::uint8_t> masks(std::size_t(bricks.x) * std::size_t(bricks.y) * std::size_t(bricks.z), 0);
+    for (int z = 0; z < subBricks.z; ++z)
+        for (int y = 0; y < subBricks.y; ++y)
+            for (int x = 0; x < subBricks.x; ++x) {
+                if (!subOccupied[(std::size_t(z) * std::size_t(subBricks.y) + std::size_t(y)) *
+                                     std::size_t(subBricks.x) + std::size_t(x)])
+                    continue;
+                masks[(std::size_t(z / 2) * std::size_t(bricks.y) + std::size_t(y / 2)) * std::size_t(bricks.x) +
+                      std::size_t(x / 2)] |= std::uint8_t(1u << ((x & 1) + 2 * (y & 1) + 4 * (z & 1)));
+            }
+    return masks;
+}
+
 double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks) {
     if (occupied.size() != std::size_t(bricks.x) * bricks.y * bricks.z)
         throw Error("interiorEmptyFraction: " + std::to_string(occupied.size()) +
@@ -142,7 +179,13 @@ OccupancyCache::~OccupancyCache() = default;
 void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
                             double isoValue, double margin) {
     if (!ranges_ || volume_.lock() != volume) {
-        ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*volume, brickSize_));
+        if (brickSize_ % 2 == 0) {
+            subRanges_ = std::make_unique<BrickRanges>(computeBrickRanges(*volume, brickSize_ / 2));
+            ranges_ = std::make_unique<BrickRanges>(coarsenBrickRanges(*subRanges_));
+        } else {
+            subRanges_.reset();
+            ranges_ = std::make_unique<BrickRanges>(computeBrickRanges(*volume, brickSize_));
+        }
         volume_ = volume;
         texture_.reset();
     }
@@ -150,15 +193,24 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
     keys_ = tf.keys();
     iso_ = isoValue;
     margin_ = margin;
-    std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
+    const std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
     interiorEmpty_ = lucent::interiorEmptyFraction(occupied, ranges_->bricks);
-    occupied = emptyDistance(occupied, ranges_->bricks);
+    const std::vector<std::uint8_t> distance = emptyDistance(occupied, ranges_->bricks);
+    std::vector<std::uint8_t> masks(occupied.size(), 0xff);
+    if (subRanges_)
+        masks = subBrickMasks(brickOccupancy(*subRanges_, tf, isoValue, margin), subRanges_->bricks,
+                              ranges_->bricks);
+    std::vector<std::uint8_t> texels(2 * occupied.size());
+    for (std::size_t k = 0; k < occupied.size(); ++k) {
+        texels[2 * k] = distance[k];
+        texels[2 * k + 1] = masks[k];
+    }
     if (!texture_) {
-        texture_ = std::make_shared<Texture3D>(ranges_->bricks, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
-                                               occupied.data());
+        texture_ = std::make_shared<Texture3D>(ranges_->bricks, GL_RG8, GL_RG, GL_UNSIGNED_BYTE,
+                                               texels.data());
         texture_->setFilter(GL_NEAREST, GL_NEAREST);
     } else {
-        texture_->upload(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
+        texture_->upload(GL_RG, GL_UNSIGNED_BYTE, texels.data());
     }
 }
 

@@ -32,6 +32,11 @@ struct BrickRanges {
 };
 BrickRanges computeBrickRanges(const Volume& volume, int brickSize = kDefaultBrickSize);
 
+/// The ranges of the bricks twice as large (2 x 2 x 2 of `fine`'s bricks each, fewer at the far
+/// edges): the same as computeBrickRanges(volume, 2 fine.brickSize), whose aprons the fine
+/// bricks' aprons cover exactly, without reading the voxels again.
+BrickRanges coarsenBrickRanges(const BrickRanges& fine);
+
 /// Per brick 1 where the transfer function's lookup table (TransferFunction::kTableSize
 /// texels at their centres, linearly interpolated as the shaders read it) has a non-zero
 /// opacity anywhere the brick's range reaches (widened by `margin` against rounding), else 0.
@@ -47,6 +52,12 @@ std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const Transf
 /// holds.
 std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
 
+/// Per brick of `bricks` (x fastest) the occupancy of its 2 x 2 x 2 sub-bricks, one bit each
+/// (bit x + 2y + 4z set where occupied; sub-bricks beyond `subBricks`, past the volume's far
+/// edge, hold no sample and stay 0). `subOccupied` is the brickOccupancy of the sub-bricks.
+std::vector<std::uint8_t> subBrickMasks(const std::vector<std::uint8_t>& subOccupied,
+                                        glm::ivec3 subBricks, glm::ivec3 bricks);
+
 /// How much empty space lies inside the occupied part of the volume, view-independently: over
 /// every row of bricks along x, y and z, the empty bricks between the row's first and last
 /// occupied brick, as a fraction of the bricks from the first to the last (0 where no brick
@@ -60,9 +71,11 @@ double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ive
 inline constexpr double kEndsOnlyInteriorEmpty = 0.05;
 
 /// What a processor that skips empty space keeps (lib/emptyspace.glsl, define SKIP_EMPTY):
-/// the brick ranges of its volume (made once per volume) and the R8 occupancy texture of each
-/// brick's emptyDistance (re-made only when the transfer function's keys or the iso value
-/// change: a camera or light move re-uses it). Needs a current GL context.
+/// the ranges of its volume's bricks and of their sub-bricks of half the edge (made once per
+/// volume), and the RG8 occupancy texture, per brick its emptyDistance (r) and its
+/// subBrickMasks (g), re-made only when the transfer function's keys or the iso value change
+/// (a camera or light move re-uses it). A brick size of 1 has no sub-bricks (g: all set).
+/// Needs a current GL context.
 class OccupancyCache {
 public:
     explicit OccupancyCache(int brickSize = kDefaultBrickSize);
@@ -85,6 +98,7 @@ private:
     int brickSize_;
     std::weak_ptr<const Volume> volume_;
     std::unique_ptr<BrickRanges> ranges_;
+    std::unique_ptr<BrickRanges> subRanges_;  // half the brick edge (even brick sizes)
     std::shared_ptr<Texture3D> texture_;
     std::vector<TFKey> keys_;
     double iso_ = -1.0;

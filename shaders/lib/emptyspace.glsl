@@ -1,14 +1,12 @@
 // Empty-space skipping (core/emptyspace.h, docs/performance.md): the occupancy of the
-// bricks of brickSize^3 voxels (0: the brick is occupied; else the transfer function is
-// transparent for every sample in it, and the value is its distance to the nearest occupied
-// brick). Needs `volumeDims`. The Raycaster, the ShadowMapper and the ShadowVolume bind
+// bricks of brickSize^3 voxels and of their sub-bricks (emptyRegion). Needs `volumeDims`. The Raycaster, the ShadowMapper and the ShadowVolume bind
 // the occupancy to unit 15 when their `emptySpaceSkipping` is on (define SKIP_EMPTY;
 // OccupancyCache::bind).
 #pragma once
 #include "lib/box.glsl"
 #include "lib/hoisting.glsl"
 
-layout(binding = 15) uniform sampler3D occupancy;  // R8 per brick: 0 occupied, else d / 255
+layout(binding = 15) uniform sampler3D occupancy;  // RG8 per brick: distance, sub-brick bits
 uniform float brickSize;                           // voxels per brick edge
 
 // volumeDims, brickSize and the occupancy's last brick, read once per invocation by
@@ -24,21 +22,30 @@ void beginEmptySpace() {
     emptyLastBrick = vec3(hoisted(textureSize(occupancy, 0) - 1));
 }
 
-// Whether the brick of texture position p (the brick of the voxel p lies in) is empty, and
-// then the box [lo, hi] (texture space) of the bricks around it known to be empty: the
-// occupancy holds an empty brick's Chebyshev distance d in bricks to the nearest occupied one
-// (core/emptyspace.h, emptyDistance), so the (2d - 1)^3 bricks centred on it are empty. A ray
-// in the brick jumps to where it leaves that box; the box may reach beyond the volume, where
-// no ray samples. The bricks' one-voxel apron covers the rounding at the box's faces as at a
-// single brick's.
+// Whether texture position p lies in empty space, and then a box [lo, hi] (texture space)
+// around it that is empty, for the ray to jump to where it leaves it. The occupancy holds per
+// brick (core/emptyspace.h, OccupancyCache):
+// - r: an empty brick's Chebyshev distance d in bricks to the nearest occupied one
+//   (emptyDistance): the (2d - 1)^3 bricks centred on it are empty, and that is the box;
+// - g: for an occupied brick, which of its 2 x 2 x 2 sub-bricks of half the edge are
+//   (subBrickMasks, bit x + 2y + 4z): p in an empty one has that sub-brick as its box.
+// The box may reach beyond the volume, where no ray samples. The bricks' and the sub-bricks'
+// one-voxel apron covers the rounding at the box's faces.
 bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
     // Clamped both ways: a light ray's point may lie a rounding error outside the box.
-    vec3 cell = clamp(floor(floor(p * emptyDims) / emptyBrickSize), vec3(0.0), emptyLastBrick);
-    float d = texelFetch(occupancy, ivec3(cell), 0).r * 255.0;  // k / 255 * 255 is k again
+    vec3 voxel = floor(p * emptyDims);
+    vec3 cell = clamp(floor(voxel / emptyBrickSize), vec3(0.0), emptyLastBrick);
+    vec2 texel = texelFetch(occupancy, ivec3(cell), 0).rg * 255.0;  // k / 255 * 255 is k again
+    float d = texel.r;
+    // The sub-brick of p within its brick (0 or 1 per axis; clamped as the cell is).
+    vec3 sub = clamp(floor(voxel / (0.5 * emptyBrickSize)) - 2.0 * cell, vec3(0.0), vec3(1.0));
+    int bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
+    bool subEmpty = ((int(texel.g) >> bit) & 1) == 0;
     float reach = max(d - 1.0, 0.0);
-    lo = (cell - reach) * emptyBrickExtent;
-    hi = (cell + (reach + 1.0)) * emptyBrickExtent;
-    return d != 0.0;
+    vec3 subLo = cell + 0.5 * sub;
+    lo = (d > 0.0 ? cell - reach : subLo) * emptyBrickExtent;
+    hi = (d > 0.0 ? cell + (reach + 1.0) : subLo + 0.5) * emptyBrickExtent;
+    return d > 0.0 || subEmpty;
 }
 
 // The last sample inside a brick, for a ray whose sample k sits at k + 0.5 in sample units

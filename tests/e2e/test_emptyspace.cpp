@@ -261,6 +261,33 @@ TEST(EmptySpaceSkipping, BrickRangesAndOccupancy) {
     EXPECT_EQ(brickOccupancy(r, clear, 0.7)[2], 0);
 }
 
+// Bricks of twice the edge from the sub-bricks' ranges are the bricks computed from the
+// voxels (odd sizes: partial bricks at the far edges); each brick's sub-brick bits follow the
+// sub-bricks' occupancy.
+TEST(EmptySpaceSkipping, SubBricksCoarsenToBricksAndPackIntoBits) {
+    Volume v(glm::ivec3(11, 6, 9), VoxelType::UInt8);
+    std::uint32_t state = 7;
+    for (std::size_t k = 0; k < v.voxelCount(); ++k) {
+        state = state * 1664525u + 1013904223u;
+        v.as<std::uint8_t>()[k] = std::uint8_t(state >> 24);
+    }
+    const BrickRanges fine = computeBrickRanges(v, 2);
+    const BrickRanges coarse = coarsenBrickRanges(fine);
+    const BrickRanges direct = computeBrickRanges(v, 4);
+    EXPECT_EQ(coarse.brickSize, 4);
+    EXPECT_EQ(coarse.bricks, direct.bricks);
+    ASSERT_EQ(coarse.range.size(), direct.range.size());
+    for (std::size_t k = 0; k < direct.range.size(); ++k) EXPECT_EQ(coarse.range[k], direct.range[k]) << k;
+
+    const glm::ivec3 sub(3, 2, 1), bricks(2, 1, 1);
+    // Sub-bricks (x, y): (0,0) (2,0) (1,1) occupied; (2, *) lie in brick 1, whose x = 1 half
+    // is past the far edge.
+    std::vector<std::uint8_t> occ{1, 0, 1, 0, 1, 0};
+    EXPECT_EQ(subBrickMasks(occ, sub, bricks), (std::vector<std::uint8_t>{1u | (1u << 3), 1u}));
+    EXPECT_THROW(subBrickMasks(occ, sub, {1, 1, 1}), Error);
+    EXPECT_THROW(subBrickMasks({1, 0}, sub, bricks), Error);
+}
+
 // The empty bricks between a row's first and last occupied one, over the rows along x, y, z.
 TEST(EmptySpaceSkipping, InteriorEmptyFraction) {
     // x: 1 0 0 1 is a span of 4 with 2 empty; along y and z each occupied brick is a span of
