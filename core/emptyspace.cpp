@@ -20,27 +20,45 @@ BrickRanges computeBrickRanges(const Volume& volume, int brickSize) {
     r.brickSize = std::max(1, brickSize);
     const glm::ivec3 dims = volume.dims();
     r.bricks = (dims + r.brickSize - 1) / r.brickSize;
-    r.range.assign(std::size_t(r.bricks.x) * std::size_t(r.bricks.y) * std::size_t(r.bricks.z),
-                   glm::vec2(0.0f));
-    // ReferenceField::voxel reads voxels as the texture holds them (NaN -> 0, clamped indices).
-    const ReferenceField field(volume);
     const int b = r.brickSize;
-    for (int bz = 0; bz < r.bricks.z; ++bz)
-        for (int by = 0; by < r.bricks.y; ++by)
-            for (int bx = 0; bx < r.bricks.x; ++bx) {
-                double lo = INFINITY, hi = -INFINITY;
-                for (int k = bz * b - 1; k <= std::min(bz * b + b, dims.z); ++k)
-                    for (int j = by * b - 1; j <= std::min(by * b + b, dims.y); ++j)
-                        for (int i = bx * b - 1; i <= std::min(bx * b + b, dims.x); ++i) {
-                            double v = field.voxel(i, j, k);
-                            lo = std::min(lo, v);
-                            hi = std::max(hi, v);
-                        }
-                std::size_t idx = (std::size_t(bz) * std::size_t(r.bricks.y) + std::size_t(by)) *
-                                      std::size_t(r.bricks.x) + std::size_t(bx);
-                r.range[idx] = glm::vec2(float(volumeValueToTF(volume, lo)),
-                                         float(volumeValueToTF(volume, hi)));
+    // Min and max over each brick and its one-voxel apron (indices clamped to the volume, as
+    // the texture's edge clamp reads them), one axis at a time, a slice of voxels at a time:
+    // every voxel is read once per brick layer whose window holds it (at most twice), and
+    // the memory is two slices. ReferenceField::voxel reads voxels as the texture holds them
+    // (NaN -> 0).
+    const ReferenceField field(volume);
+    auto window = [&](int brick, int n) {  // the voxels along one axis that brick reads
+        return glm::ivec2(std::max(brick * b - 1, 0), std::min(brick * b + b, n - 1));
+    };
+    const std::size_t nx = std::size_t(r.bricks.x), ny = std::size_t(dims.y), by = std::size_t(r.bricks.y);
+    r.range.assign(nx * by * std::size_t(r.bricks.z), glm::vec2(0.0f));
+    std::vector<double> row(std::size_t(dims.x));
+    std::vector<glm::dvec2> alongX(nx * ny), layer(nx * by);
+    auto widen = [](glm::dvec2& m, glm::dvec2 v) { m = glm::dvec2(std::min(m.x, v.x), std::max(m.y, v.y)); };
+    for (int bz = 0; bz < r.bricks.z; ++bz) {
+        std::fill(layer.begin(), layer.end(), glm::dvec2(INFINITY, -INFINITY));
+        const glm::ivec2 wz = window(bz, dims.z);
+        for (int z = wz.x; z <= wz.y; ++z) {
+            for (int y = 0; y < dims.y; ++y) {  // along x
+                for (int x = 0; x < dims.x; ++x) row[std::size_t(x)] = field.voxel(x, y, z);
+                for (int bx = 0; bx < r.bricks.x; ++bx) {
+                    const glm::ivec2 w = window(bx, dims.x);
+                    glm::dvec2 m(INFINITY, -INFINITY);
+                    for (int x = w.x; x <= w.y; ++x) widen(m, glm::dvec2(row[std::size_t(x)]));
+                    alongX[std::size_t(y) * nx + std::size_t(bx)] = m;
+                }
             }
+            for (int bY = 0; bY < r.bricks.y; ++bY) {  // along y, into the brick layer
+                const glm::ivec2 w = window(bY, dims.y);
+                for (std::size_t bx = 0; bx < nx; ++bx)
+                    for (int y = w.x; y <= w.y; ++y)
+                        widen(layer[std::size_t(bY) * nx + bx], alongX[std::size_t(y) * nx + bx]);
+            }
+        }
+        for (std::size_t k = 0; k < layer.size(); ++k)
+            r.range[std::size_t(bz) * by * nx + k] = glm::vec2(float(volumeValueToTF(volume, layer[k].x)),
+                                                               float(volumeValueToTF(volume, layer[k].y)));
+    }
     return r;
 }
 

@@ -9,6 +9,8 @@
 #include "core/error.h"
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
+#include "core/reference/referencefield.h"
+#include "core/scene.h"
 #include "core/shadowdata.h"
 #include "core/transferfunction.h"
 #include "processors/shadowmapper.h"
@@ -259,6 +261,40 @@ TEST(EmptySpaceSkipping, BrickRangesAndOccupancy) {
     EXPECT_EQ(brickOccupancy(r, clear)[0], 0);
     EXPECT_EQ(brickOccupancy(r, clear, 0.7)[0], 1);
     EXPECT_EQ(brickOccupancy(r, clear, 0.7)[2], 0);
+}
+
+// The ranges (read one axis at a time) are the min and max over each brick and its apron
+// read voxel by voxel, for float voxels with NaNs (read as 0, as the texture holds them) and
+// odd sizes with partial bricks.
+TEST(EmptySpaceSkipping, BrickRangesAreTheMinAndMaxOverTheApron) {
+    Volume v(glm::ivec3(13, 7, 10), VoxelType::Float32);
+    std::uint32_t state = 3;
+    for (std::size_t k = 0; k < v.voxelCount(); ++k) {
+        state = state * 1664525u + 1013904223u;
+        v.as<float>()[k] = (state >> 28) == 0 ? NAN : float(state >> 8) / float(1 << 24) * 3.0f - 1.0f;
+    }
+    const ReferenceField field(v);
+    for (int b : {1, 2, 3, 4, 8}) {
+        const BrickRanges r = computeBrickRanges(v, b);
+        EXPECT_EQ(r.bricks, (v.dims() + b - 1) / b);
+        for (int bz = 0; bz < r.bricks.z; ++bz)
+            for (int by = 0; by < r.bricks.y; ++by)
+                for (int bx = 0; bx < r.bricks.x; ++bx) {
+                    double lo = INFINITY, hi = -INFINITY;
+                    for (int k = bz * b - 1; k <= bz * b + b; ++k)
+                        for (int j = by * b - 1; j <= by * b + b; ++j)
+                            for (int i = bx * b - 1; i <= bx * b + b; ++i) {
+                                const double x = field.voxel(i, j, k);  // clamped indices
+                                lo = std::min(lo, x);
+                                hi = std::max(hi, x);
+                            }
+                    const glm::vec2 want(float(volumeValueToTF(v, lo)), float(volumeValueToTF(v, hi)));
+                    const std::size_t idx =
+                        (std::size_t(bz) * std::size_t(r.bricks.y) + std::size_t(by)) * std::size_t(r.bricks.x) +
+                        std::size_t(bx);
+                    ASSERT_EQ(r.range[idx], want) << "brick size " << b << " at " << bx << " " << by << " " << bz;
+                }
+    }
 }
 
 // Bricks of twice the edge from the sub-bricks' ranges are the bricks computed from the
