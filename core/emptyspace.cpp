@@ -23,7 +23,7 @@ BrickRanges computeBrickRanges(const Volume& volume, int brickSize) {
     const int b = r.brickSize;
     // Min and max over each brick and its one-voxel apron (indices clamped to the volume, as
     // the texture's edge clamp reads them), one axis at a time, a slice of voxels at a time:
-    // every voxel is read once per brick layer whose window holds it (at most twice), and
+    // every voxel is read once per brick layer whose window holds it (at most 3 times), and
     // the memory is two slices. ReferenceField::voxel reads voxels as the texture holds them
     // (NaN -> 0).
     const ReferenceField field(volume);

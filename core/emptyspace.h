@@ -54,7 +54,8 @@ std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupie
 
 /// Per brick of `bricks` (x fastest) the occupancy of its 2 x 2 x 2 sub-bricks, one bit each
 /// (bit x + 2y + 4z set where occupied; sub-bricks beyond `subBricks`, past the volume's far
-/// edge, hold no sample and stay 0). `subOccupied` is the brickOccupancy of the sub-bricks.
+/// edge, stay 0: lib/emptyspace.glsl clamps every point to the last voxel, whose sub-brick
+/// exists). `subOccupied` is the brickOccupancy of the sub-bricks.
 std::vector<std::uint8_t> subBrickMasks(const std::vector<std::uint8_t>& subOccupied,
                                         glm::ivec3 subBricks, glm::ivec3 bricks);
 

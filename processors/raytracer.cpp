@@ -51,6 +51,8 @@ void RayTracer::process(ProcessContext& ctx) {
     readSampleCounter(ctx);
     reportSkipping(ctx, skippedEnds_);
     ctx.stats["passes"] = passes;
+    // The rays that look for no hit (the last generation) take whole steps at power-of-two rates.
+    ctx.stats["fixedStep"] = definesFor(in).count("FIXED_STEP") ? 1.0 : 0.0;
     image.setData(target_);
 }
 

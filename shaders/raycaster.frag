@@ -27,6 +27,10 @@
 //     SKIP_ENDS          1: only those before the first and after the last occupied brick,
 //                        outside the sampling loop, which then tests no occupancy (the
 //                        Raycaster's emptySpaceMode; not with RAY_SPAWN); 0: at every sample
+//   FIXED_STEP m         the sampling rate is 2^m: whole steps of 2^-m voxels and one partial
+//                        step at the end (below; Raycaster::definesFor)
+//   SHININESS_BITS n     an integer shininess of n binary digits (lib/shading.glsl)
+//   SHADOW_FIXED_STEP m  the shadow rays' rate is 2^m (lib/shadowrays.glsl)
 //   COUNT_SAMPLES        1: add each ray's sample count to a 64-bit counter (SSBO 0)
 //   SHADE_FUNCTION       extension point for plugins: a function with shadeBlinnPhong's
 //                        signature (color, world gradient, |g| in voxels, world position,

@@ -9,17 +9,15 @@
 layout(binding = 15) uniform sampler3D occupancy;  // RG8 per brick: distance, sub-brick bits
 uniform float brickSize;                           // voxels per brick edge
 
-// volumeDims, brickSize and the occupancy's last brick, read once per invocation by
+// volumeDims and brickSize, read once per invocation by
 // beginEmptySpace() (after beginHoisting(); lib/hoisting.glsl).
 vec3 emptyDims = vec3(0.0);
 float emptyBrickSize = 0.0;
 vec3 emptyBrickExtent = vec3(0.0);  // a brick's edges in texture space
-vec3 emptyLastBrick = vec3(0.0);
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
     emptyBrickSize = hoisted(brickSize);
     emptyBrickExtent = emptyBrickSize / emptyDims;
-    emptyLastBrick = vec3(hoisted(textureSize(occupancy, 0) - 1));
 }
 
 // Whether texture position p lies in empty space, and then a box [lo, hi] (texture space)
@@ -32,15 +30,17 @@ void beginEmptySpace() {
 // The box may reach beyond the volume, where no ray samples. The bricks' and the sub-bricks'
 // one-voxel apron covers the rounding at the box's faces.
 bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
-    // Clamped both ways: a light ray's point may lie a rounding error outside the box.
-    vec3 voxel = floor(p * emptyDims);
-    vec3 cell = clamp(floor(voxel / emptyBrickSize), vec3(0.0), emptyLastBrick);
+    // The voxel clamped both ways, as the texture's edge clamp reads it: a point may lie on
+    // the far face (p dims = dims) or a rounding error outside the box, and must count as in
+    // the last voxel's brick and sub-brick (a sub-brick past the volume holds no bit).
+    vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyDims - 1.0);
+    vec3 cell = floor(voxel / emptyBrickSize);
     vec2 texel = texelFetch(occupancy, ivec3(cell), 0).rg * 255.0;  // k / 255 * 255 is k again
     float d = texel.r;
-    // The sub-brick of p within its brick (0 or 1 per axis; clamped as the cell is).
-    vec3 sub = clamp(floor(voxel / (0.5 * emptyBrickSize)) - 2.0 * cell, vec3(0.0), vec3(1.0));
+    // The sub-brick of p within its brick (0 or 1 per axis).
+    vec3 sub = floor(voxel / (0.5 * emptyBrickSize)) - 2.0 * cell;
     int bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
-    bool subEmpty = ((int(texel.g) >> bit) & 1) == 0;
+    bool subEmpty = ((int(texel.g + 0.5) >> bit) & 1) == 0;  // rounded, not truncated
     float reach = max(d - 1.0, 0.0);
     vec3 subLo = cell + 0.5 * sub;
     lo = (d > 0.0 ? cell - reach : subLo) * emptyBrickExtent;

@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "core/emptyspace.h"
 #include "core/error.h"
+#include "core/gl/shadermanager.h"
+#include "core/gl/glcontext.h"
+#include "core/gl/glbuffer.h"
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
 #include "core/reference/referencefield.h"
@@ -261,6 +265,61 @@ TEST(EmptySpaceSkipping, BrickRangesAndOccupancy) {
     EXPECT_EQ(brickOccupancy(r, clear)[0], 0);
     EXPECT_EQ(brickOccupancy(r, clear, 0.7)[0], 1);
     EXPECT_EQ(brickOccupancy(r, clear, 0.7)[2], 0);
+}
+
+// A point on the volume's far face (p dims = dims) or a rounding error beyond it reads the
+// last voxel through the edge clamp, so it belongs to the last voxel's brick and sub-brick:
+// with 6 voxels along x, 4^3 bricks and 2^3 sub-bricks, x = 1 once fell into a sub-brick past
+// the volume (no bit: "empty") while its sample read the opaque voxel x = 5.
+TEST(EmptySpaceSkipping, PointsOnTheFarFaceBelongToTheLastVoxel) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
+                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    auto volume = std::make_shared<Volume>(glm::ivec3(6), VoxelType::UInt8);
+    for (int z = 0; z < 6; ++z)
+        for (int y = 0; y < 6; ++y)
+            for (int x = 0; x < 6; ++x) volume->setVoxel(x, y, z, x == 5 ? 255 : 0);
+    TransferFunction tf;
+    tf.setKeys({{0.0f, {1, 1, 1, 0}}, {0.5f, {1, 1, 1, 0}}, {0.6f, {1, 1, 1, 1}}, {1.0f, {1, 1, 1, 1}}});
+    OccupancyCache cache;
+    cache.update(volume, tf);
+    struct Query {
+        glm::vec3 p;
+        float empty;
+    };
+    const std::vector<Query> queries{
+        {{1.0f, 0.5f, 0.5f}, 0.0f},          // on the far face: voxel 5
+        {{1.0000001f, 0.5f, 0.5f}, 0.0f},    // a rounding error beyond it
+        {{1.0f, 1.0f, 1.0f}, 0.0f},          // the far corner
+        {{11.0f / 12.0f, 0.5f, 0.5f}, 0.0f}, // voxel 5's centre
+        {{0.75f, 0.5f, 0.5f}, 0.0f},         // voxel 4: the sub-brick of voxels 4-5
+        {{0.1f, 0.5f, 0.5f}, 1.0f},          // brick 0, its apron voxel 4 transparent
+        {{0.55f, 1.0f, 1.0f}, 1.0f},         // voxel 3, on the far faces of y and z
+        {{-1e-7f, 0.5f, 0.5f}, 1.0f},        // before the near face: voxel 0
+    };
+    std::vector<glm::vec4> points;
+    for (const Query& q : queries) points.push_back(glm::vec4(q.p, 0.0f));
+    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
+    in.setData(points.size() * sizeof(glm::vec4), points.data());
+    out.setData(points.size() * sizeof(float), nullptr);
+    ProgramSpec spec;
+    spec.compute = "emptyregion.comp";
+    auto program = shaders.program(spec);
+    program->use();
+    program->setUniform("volumeDims", glm::vec3(6.0f));
+    program->setUniform("count", int(points.size()));
+    cache.bind(*program);
+    in.bindBase(1);
+    out.bindBase(2);
+    program->dispatch(1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<float> got(points.size());
+    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(float)), got.data());
+    for (std::size_t k = 0; k < queries.size(); ++k)
+        EXPECT_EQ(got[k], queries[k].empty) << "point " << k << " (" << queries[k].p.x << ", "
+                                            << queries[k].p.y << ", " << queries[k].p.z << ")";
+    EXPECT_EQ(gl->checkErrors(), "");
+    shaders.clear();
 }
 
 // The ranges (read one axis at a time) are the min and max over each brick and its apron
