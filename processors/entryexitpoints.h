@@ -3,6 +3,7 @@
 
 #include "core/datatypes.h"
 #include "core/gl/glbuffer.h"
+#include "core/gl/glframebuffer.h"
 #include "core/processor.h"
 #include "core/properties.h"
 
@@ -10,13 +11,14 @@ namespace lucent {
 
 class Program;
 
-/// Renders the volume's bounding box as seen by the camera: entry (front faces) and exit
-/// (back faces) texture coordinates in render targets, alpha 1 where a ray exists.
+/// Renders the volume's bounding box as seen by the camera: entry and exit texture
+/// coordinates in render targets, alpha 1 where a ray exists, in one pass over the back faces
+/// (the exits), each computing its pixel's entry along the ray (shaders/entryexit.frag).
 /// Where the near plane cuts the box (camera inside the volume), entry points lie on the near
 /// plane, so rays start at the camera.
 /// Inport   volume: the volume whose box is the proxy geometry.
 /// Outports entry, exit: RGBA16 (unsigned normalized, kFormat), rgb = texture coordinate in
-///          [0, 1], a = 1 on valid rays; only entry has a depth texture.
+///          [0, 1], a = 1 on valid rays; only entry has a depth texture (its window depth).
 /// Properties:
 ///   camera  the view (link it with the raycaster's camera).
 class EntryExitPoints : public Processor {
@@ -35,10 +37,10 @@ public:
     CameraProperty camera;
 
 private:
+    std::unique_ptr<Framebuffer> both_;  // the exit and entry colors and the entry's depth
     std::unique_ptr<VertexArray> cube_;
     std::unique_ptr<Buffer> vertices_;
     std::unique_ptr<Buffer> indices_;
-    std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> entryTarget_;
     std::shared_ptr<RenderTarget> exitTarget_;
 };

@@ -47,6 +47,43 @@ TEST(RaycasterTest, ConstantMediumFollowsBeerLambert) {
     EXPECT_GT(fixedSamples, 0.0);
 }
 
+// The entry and exit points of the centre pixel's ray, from one pass over the back faces:
+// head on (orthographic and perspective) the faces z = 1 and z = 0; a perspective camera at
+// the volume's centre, the near plane (a hair in front of the eye) and the face ahead; a pixel
+// beside the box has no ray.
+TEST(EntryExitPointsTest, CentreRayEntersAndLeavesWhereTheBoxAndTheNearPlaneSay) {
+    Scene s(constantVolume(16, 128));
+    s.net->setImageSize({33, 33});
+    s.tf->keys.fromString("0 1 1 1 0.1; 1 1 1 1 0.1");
+    struct View {
+        const char* camera;
+        glm::vec3 entry, exit;
+    };
+    for (const View& v : {View{"eye=0 0 5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2.5",
+                               {0.5f, 0.5f, 1.0f}, {0.5f, 0.5f, 0.0f}},
+                          View{"eye=0 0 5;center=0 0 0;up=0 1 0;fovy=30;projection=perspective", {0.5f, 0.5f, 1.0f}, {0.5f, 0.5f, 0.0f}},
+                          View{"eye=0 0 0;center=0 0 -1;up=0 1 0;fovy=40;projection=perspective", {0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.0f}},
+                          // An orthographic camera's near plane lies behind its eye here: its
+                          // rays start at the face behind the eye.
+                          View{"eye=0 0 0;center=0 0 -1;up=0 1 0;projection=orthographic;orthoHeight=2.5",
+                               {0.5f, 0.5f, 1.0f}, {0.5f, 0.5f, 0.0f}}}) {
+        s.eep->camera.fromString(v.camera);
+        s.run();
+        const Image entry = s.eep->entry.data()->readImage();
+        const Image exit = s.eep->exit.data()->readImage();
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(entry.at(16, 16, c), v.entry[c], 2e-3) << v.camera << " entry " << c;
+            EXPECT_NEAR(exit.at(16, 16, c), v.exit[c], 1e-4) << v.camera << " exit " << c;
+        }
+        EXPECT_EQ(entry.at(16, 16, 3), 1.0f) << v.camera;
+        EXPECT_EQ(exit.at(16, 16, 3), 1.0f) << v.camera;
+    }
+    s.eep->camera.fromString("eye=0 0 5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=8");
+    s.run();
+    EXPECT_EQ(s.eep->entry.data()->readImage().at(1, 1, 3), 0.0f) << "beside the box";
+    EXPECT_EQ(s.eep->exit.data()->readImage().at(1, 1, 3), 0.0f) << "beside the box";
+}
+
 // From the centre of the volume, a ray straight ahead crosses half of it.
 TEST(RaycasterTest, CameraInsideTheVolumeStartsRaysAtTheEye) {
     Scene s(constantVolume(16, 128));
