@@ -10,15 +10,20 @@ vec4 correctOpacity(vec4 c, float stepVoxels) {
     return c;
 }
 
-// The same for a whole step of 2^-FIXED_STEP voxels (raycaster.frag, FIXED_STEP m: the
-// sampling rate is 2^m): (1 - a)^(2^-m) by m square roots, or by -m squarings for m < 0,
-// where pow would take exp2 and log2 at every sample.
+// t^(2^-m) by m square roots, or by -m squarings for m < 0: a transmittance over a whole step
+// of 2^-m voxels where pow would take exp2 and log2 at every sample. Every caller passes a
+// compile-time m (FIXED_STEP, SHADOW_FIXED_STEP), so the loops unroll.
+float powerOfTwoRoot(float t, int m) {
+    for (int k = 0; k < m; ++k) t = sqrt(t);
+    for (int k = 0; k < -m; ++k) t *= t;
+    return t;
+}
+
+// correctOpacity for a whole step of 2^-FIXED_STEP voxels (raycaster.frag, FIXED_STEP m: the
+// sampling rate is 2^m).
 #ifdef FIXED_STEP
 vec4 correctOpacityFixed(vec4 c) {
-    float t = 1.0 - clamp(c.a, 0.0, 1.0);
-    for (int k = 0; k < FIXED_STEP; ++k) t = sqrt(t);
-    for (int k = 0; k < -(FIXED_STEP); ++k) t *= t;
-    c.a = 1.0 - t;
+    c.a = 1.0 - powerOfTwoRoot(1.0 - clamp(c.a, 0.0, 1.0), FIXED_STEP);
     return c;
 }
 #endif

@@ -14,10 +14,14 @@ uniform float brickSize;                           // voxels per brick edge
 vec3 emptyDims = vec3(0.0);
 float emptyBrickSize = 0.0;
 vec3 emptyBrickExtent = vec3(0.0);  // a brick's edges in texture space
+vec3 emptyLastVoxel = vec3(0.0);     // volumeDims - 1
+float emptySubBrickSize = 0.0;       // half a brick's edge, in voxels
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
     emptyBrickSize = hoisted(brickSize);
     emptyBrickExtent = emptyBrickSize / emptyDims;
+    emptyLastVoxel = emptyDims - 1.0;
+    emptySubBrickSize = 0.5 * emptyBrickSize;
 }
 
 // Whether texture position p lies in empty space, and then a box [lo, hi] (texture space)
@@ -33,12 +37,12 @@ bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
     // The voxel clamped both ways, as the texture's edge clamp reads it: a point may lie on
     // the far face (p dims = dims) or a rounding error outside the box, and must count as in
     // the last voxel's brick and sub-brick (a sub-brick past the volume holds no bit).
-    vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyDims - 1.0);
+    vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyLastVoxel);
     vec3 cell = floor(voxel / emptyBrickSize);
     vec2 texel = texelFetch(occupancy, ivec3(cell), 0).rg * 255.0;  // k / 255 * 255 is k again
     float d = texel.r;
     // The sub-brick of p within its brick (0 or 1 per axis).
-    vec3 sub = floor(voxel / (0.5 * emptyBrickSize)) - 2.0 * cell;
+    vec3 sub = floor(voxel / emptySubBrickSize) - 2.0 * cell;
     int bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
     bool subEmpty = ((int(texel.g + 0.5) >> bit) & 1) == 0;  // rounded, not truncated
     float reach = max(d - 1.0, 0.0);

@@ -4,6 +4,7 @@
 // Uniforms are set by setShadowRayUniforms (core/shadinguniforms.h).
 #pragma once
 #include "lib/box.glsl"
+#include "lib/compositing.glsl"
 #include "lib/hoisting.glsl"
 
 uniform int shadowLightIsPoint;  // 1: shadowLight is a position, 0: a direction to the light
@@ -63,13 +64,11 @@ bool shadowRay(vec3 p, out vec3 start, out vec3 u, out float lengthVoxels) {
 }
 
 // (1 - a)^dt for a whole shadow-ray step: with SHADOW_FIXED_STEP m, dt = 2^-m and the power
-// is m square roots (or -m squarings), where pow would take exp2 and log2.
+// is powerOfTwoRoot's m square roots (or -m squarings).
 float shadowStepTransmittance(float a, float dt) {
     float t = max(1.0 - a, 0.0);
 #ifdef SHADOW_FIXED_STEP
-    for (int k = 0; k < SHADOW_FIXED_STEP; ++k) t = sqrt(t);
-    for (int k = 0; k < -(SHADOW_FIXED_STEP); ++k) t *= t;
-    return t;
+    return powerOfTwoRoot(t, SHADOW_FIXED_STEP);  // lib/compositing.glsl
 #else
     return pow(t, dt);
 #endif
