@@ -50,7 +50,8 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     if (!entryTarget_) {
         // 16-bit unsigned normalized: the points lie in [0, 1]^3, and 2^-16 of the box is
         // far below a sample step (at 4096 voxels a sixteenth of a voxel), for half the
-        // memory of RGBA32F. Only the entry points depth-test (the front faces).
+        // memory of RGBA32F. Only the entry points have a depth texture (their window depth,
+        // which the one pass writes).
         entryTarget_ = std::make_shared<RenderTarget>(size, kFormat, 1, RenderTarget::Depth::Texture);
         exitTarget_ = std::make_shared<RenderTarget>(size, kFormat, 1, RenderTarget::Depth::None);
     } else {
