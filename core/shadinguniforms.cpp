@@ -1,5 +1,6 @@
 #include "core/shadinguniforms.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/camera.h"
@@ -27,15 +28,38 @@ std::string gradientMethodDefine(const std::string& key) {
     return "GRADIENT_CENTRAL";
 }
 
-void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 dims) {
-    glm::vec3 d(dims);
-    program.setUniform("voxelStep", 1.0f / d);
-    program.setUniform("textureToWorld", frame.textureToWorld);
+namespace {
+glm::mat3 gradientToWorldOf(const glm::mat4& textureToWorld, glm::ivec3 dims) {
     // Normals transform with the inverse transpose; the voxel-unit gradient becomes a
     // texture-space one by scaling with dims.
-    glm::mat3 m(frame.textureToWorld);
+    glm::vec3 d(dims);
+    glm::mat3 m(textureToWorld);
     glm::mat3 dimsScale(glm::vec3(d.x, 0, 0), glm::vec3(0, d.y, 0), glm::vec3(0, 0, d.z));
-    program.setUniform("gradientToWorld", glm::inverse(glm::transpose(m)) * dimsScale);
+    return glm::inverse(glm::transpose(m)) * dimsScale;
+}
+}  // namespace
+
+void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 dims) {
+    program.setUniform("voxelStep", 1.0f / glm::vec3(dims));
+    program.setUniform("textureToWorld", frame.textureToWorld);
+    program.setUniform("gradientToWorld", gradientToWorldOf(frame.textureToWorld, dims));
+}
+
+void addGradientWorldDefine(std::map<std::string, std::string>& defines,
+                            const glm::mat4& textureToWorld, glm::ivec3 dims) {
+    const glm::mat3 g = gradientToWorldOf(textureToWorld, dims);
+    const float c = std::max({std::abs(g[0][0]), std::abs(g[1][1]), std::abs(g[2][2])});
+    if (!(c > 0.0f) || !std::isfinite(c)) return;
+    const float tolerance = 1e-6f * c;  // float rounding of dims / extent per axis
+    std::string signs;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const float e = g[j][i];  // row i, column j
+            if (i != j && !(std::abs(e) <= tolerance)) return;
+            if (i == j && !(std::abs(std::abs(e) - c) <= tolerance)) return;
+            if (i == j) signs += std::string(signs.empty() ? "" : ", ") + (e > 0.0f ? "1.0" : "-1.0");
+        }
+    defines["GRADIENT_WORLD_SIGNS"] = "vec3(" + signs + ")";
 }
 
 void addShadingDefines(std::map<std::string, std::string>& defines, const Light& light,

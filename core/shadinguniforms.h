@@ -35,6 +35,12 @@ std::string gradientMethodDefine(const std::string& key);
 /// voxelStep, textureToWorld and gradientToWorld = M^-T diag(dims), which takes a voxel-unit
 /// gradient to world space (docs/shading-model.md).
 void setGradientUniforms(Program& program, const ViewFrame& frame, glm::ivec3 dims);
+/// GRADIENT_WORLD_SIGNS for raycaster.frag where that gradientToWorld is c diag(s), c > 0 and
+/// s of ±1 (to float rounding): a volume of cubic voxels whose axes are the world's, the
+/// usual case. The world gradient then points along the voxel-unit gradient with the signs s,
+/// and the built-in shading, which uses its direction only, skips the matrix.
+void addGradientWorldDefine(std::map<std::string, std::string>& defines,
+                            const glm::mat4& textureToWorld, glm::ivec3 dims);
 /// LIGHT_DIRECTIONAL and CAMERA_ORTHOGRAPHIC (0 or 1) for lib/shading.glsl: the light's and
 /// the camera's kind compiled in, so no sample pays for the other kind's code (llvmpipe runs
 /// both sides of a branch on a uniform). Without them the shader reads the uniforms.

@@ -156,6 +156,9 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     if (in.gradients && in.gradients->carriesValue && defines.count("SHADING"))
         defines["GRADIENT_CARRIES_VALUE"] = "1";
     if (defines.count("SKIP_EMPTY") && skipsEndsOnly()) defines["SKIP_ENDS"] = "1";
+    // An axis-aligned volume of cubic voxels: the gradient's world direction without the
+    // matrix (GRADIENT_WORLD_SIGNS).
+    if (needsGradients()) addGradientWorldDefine(defines, volumeTextureToWorld(*in.volume), in.volume->dims());
     // A sampling rate of 2^m: whole steps of 2^-m voxels from the entry and one partial step
     // at the end, so that a whole step's opacity correction is m square roots instead of a
     // pow (raycaster.frag FIXED_STEP; 9 % of an unshaded frame). Only where no ray can reach

@@ -9,6 +9,9 @@
 //   GRADIENT_FROM_ALPHA  1: shade on the gradient of the classified opacity
 //   GRADIENT_CARRIES_VALUE  1: the gradient texels' w is the volume's value: a shaded
 //                        sample reads value and gradient with one fetch
+//   GRADIENT_WORLD_SIGNS vec3 of ±1: gradientToWorld is a positive multiple of diag(signs)
+//                        (core/shadinguniforms.h addGradientWorldDefine): the built-in
+//                        shading takes the gradient's world direction without the matrix
 //   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR, SHADE_DISTANT (lib/shading.glsl)
 //   SHADOW_MODE          SHADOW_NONE .. SHADOW_VOLUME (lib/shadows.glsl), with SHADING only
 //   COLOR_BLEEDING       1: shade with lib/colorbleeding.glsl (environment color, occlusion)
@@ -130,9 +133,6 @@ float rayTfTexelSize = 0.0;
 #if COLOR_BLEEDING
 #include "lib/colorbleeding.glsl"
 #endif
-#ifndef SHADE_FUNCTION
-#define SHADE_FUNCTION shadeBlinnPhong
-#endif
 #endif
 
 #if RAY_TRACING
@@ -201,60 +201,86 @@ void countSamples(uint n) {
 #endif
 
 #if SHADING || RAY_SPAWN
+// A sample's gradient as the shading and the hits read it: a vector `along` the voxel-unit
+// gradient g, and |g| in voxel units (`len`). Only plugins' SHADE_FUNCTIONs are given g itself
+// (gradientOf): every built-in use wants g's direction and length, which a packed texel holds
+// without its sqrt-length scale undone.
 #if GRADIENT_PRECOMPUTED
-// The gradient in voxel units from a texel of the precomputed gradients at a sample with TF
-// coordinate `intensity`.
-vec3 precomputedGradient(vec4 texel, float intensity) {
+// From a texel of the precomputed gradients at a sample with TF coordinate `intensity`.
+vec3 precomputedGradient(vec4 texel, float intensity, out float len) {
 #ifdef GRADIENT_PACKED
 #ifdef GRADIENT_OFFSET_BINARY
     // 128 + 127 v in 8 bits: k / 255 * 255 is k exactly in float, so 128 decodes to 0.
-    vec3 v = clamp((texel.xyz * 255.0 - 128.0) * (1.0 / 127.0), -1.0, 1.0);
+    vec3 along = clamp((texel.xyz * 255.0 - 128.0) * (1.0 / 127.0), -1.0, 1.0);
 #else
-    vec3 v = texel.xyz;
+    vec3 along = texel.xyz;
 #endif
-    vec3 g = v * (length(v) * GRADIENT_PACKED_SCALE);  // core/gradientvolume.h
+    len = dot(along, along) * GRADIENT_PACKED_SCALE;  // g = v |v| scale (core/gradientvolume.h)
 #else
-    vec3 g = texel.xyz;
+    vec3 along = texel.xyz;
+    len = length(along);
 #endif
 #if GRADIENT_FROM_ALPHA
     // Chain rule: grad a(s) = a'(s) grad s, a' from the lookup table.
     float da = (classify(transferFunction, intensity + rayTfTexelSize).a -
                 classify(transferFunction, intensity - rayTfTexelSize).a) / (2.0 * rayTfTexelSize);
-    g *= da;
+    along *= da;
+    len *= abs(da);
 #endif
-    return g;
+    return along;
 }
 #endif
 
-// The gradient at p in voxel units (precomputed, or estimated by GRADIENT_METHOD).
-vec3 gradientAt(vec3 p, float intensity) {
+// The gradient at p (precomputed, or estimated by GRADIENT_METHOD).
+vec3 gradientAlong(vec3 p, float intensity, out float len) {
 #if GRADIENT_PRECOMPUTED
-    return precomputedGradient(texture(gradientVolume, p), intensity);
+    return precomputedGradient(texture(gradientVolume, p), intensity, len);
 #else
-    return computeGradient(p);
+    vec3 g = computeGradient(p);
+    len = length(g);
+    return g;
 #endif
+}
+
+// A world-space vector along the gradient from one along the voxel-unit gradient: the signs
+// alone where gradientToWorld is c diag(signs) (GRADIENT_WORLD_SIGNS, core/shadinguniforms.h).
+vec3 worldAlong(vec3 along) {
+#ifdef GRADIENT_WORLD_SIGNS
+    return along * GRADIENT_WORLD_SIGNS;
+#else
+    return rayGradientToWorld * along;
+#endif
+}
+
+// The voxel-unit gradient g itself.
+vec3 gradientOf(vec3 along, float len) {
+    float a = length(along);
+    return a > 0.0 ? along * (len / a) : vec3(0.0);
 }
 #endif
 
 #if SHADING
 // c: the classified color of the sample at texture position p = start + dir s, world position
-// x; g: its gradient in voxel units.
-vec3 shade(vec3 c, vec3 p, float s, vec3 x, vec3 g) {
+// x; along and len: its gradient (gradientAlong).
+vec3 shade(vec3 c, vec3 p, float s, vec3 x, vec3 along, float len) {
 #if SHADOW_MODE != SHADOW_NONE
     // Shadowed samples keep their ambient term: skip the visibility where no light arrives
     // anyway (zero gradient, ambient only).
 #if LIGHT_MAP_AFFINE
-    float visibility = length(g) < ZERO_GRADIENT ? 1.0 : lightVisibilityAlong(p, s);
+    float visibility = len < ZERO_GRADIENT ? 1.0 : lightVisibilityAlong(p, s);
 #else
-    float visibility = length(g) < ZERO_GRADIENT ? 1.0 : lightVisibility(p);
+    float visibility = len < ZERO_GRADIENT ? 1.0 : lightVisibility(p);
 #endif
 #else
     float visibility = 1.0;
 #endif
 #if COLOR_BLEEDING
-    return shadeColorBleeding(c, rayGradientToWorld * g, length(g), x, visibility, p);
+    return shadeColorBleeding(c, worldAlong(along), len, x, visibility, p);
+#elif defined(SHADE_FUNCTION)
+    // A plugin's function: the world gradient itself, as its signature promises.
+    return SHADE_FUNCTION(c, rayGradientToWorld * gradientOf(along, len), len, x, visibility);
 #else
-    return SHADE_FUNCTION(c, rayGradientToWorld * g, length(g), x, visibility);
+    return shadeBlinnPhong(c, worldAlong(along), len, x, visibility);  // its direction only
 #endif
 }
 #endif
@@ -277,10 +303,10 @@ float refractionIndex(float s, bool across) {
 // through part keeps the whole weight (returns false).
 bool spawnSecondary(vec3 start, vec3 dir, float a, float b, float weight, bool inside) {
     vec3 pa = start + dir * a, pb = start + dir * b;
-    vec3 g = gradientAt(pb, sampleIntensity(volume, pb));
-    vec3 gw = rayGradientToWorld * g;
+    float len;
+    vec3 gw = worldAlong(gradientAlong(pb, sampleIntensity(volume, pb), len));
     vec3 D = directionToWorld * dir;
-    if (length(g) < ZERO_GRADIENT || length(gw) < 1e-20 || length(D) < 1e-20) return false;
+    if (len < ZERO_GRADIENT || length(gw) < 1e-20 || length(D) < 1e-20) return false;
     D = normalize(D);
     vec3 N = normalize(gw);
     if (dot(N, D) > 0.0) N = -N;  // against the ray
@@ -359,12 +385,13 @@ vec4 classifyAt(vec3 p, out vec4 texel, out float intensity) {
 #if SHADING
 // The sample's color shaded at p (ray parameter s, world position x).
 vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x) {
+    float len;
 #if GRADIENT_CARRIES_VALUE
-    vec3 g = precomputedGradient(texel, intensity);  // the texel already fetched
+    vec3 along = precomputedGradient(texel, intensity, len);  // the texel already fetched
 #else
-    vec3 g = gradientAt(p, intensity);
+    vec3 along = gradientAlong(p, intensity, len);
 #endif
-    return shade(rgb, p, s, x, g);
+    return shade(rgb, p, s, x, along, len);
 }
 #endif
 

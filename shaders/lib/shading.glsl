@@ -233,8 +233,9 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
     return color;
 }
 
-// c: transfer-function color; gradWorld: world-space gradient (pointing to higher values);
-// gradLength: gradient length in voxel units; x: world position of the sample; visibility:
+// c: transfer-function color; gradWorld: the world-space gradient, or any positive multiple
+// of it (pointing to higher values; only its direction is used: raycaster.frag passes a
+// vector along it, worldAlong); gradLength: the gradient's length in voxel units; x: world position of the sample; visibility:
 // the light's visibility at the sample in [0,1] (lib/shadows.glsl; 1 without shadows), which
 // scales the diffuse and specular terms.
 vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility) {

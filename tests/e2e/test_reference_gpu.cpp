@@ -20,6 +20,8 @@
 #include "core/io/volumeio.h"
 #include "core/network.h"
 #include "core/registry.h"
+#include "core/shadinguniforms.h"
+#include "core/scene.h"
 #include "processors/builtin.h"
 #include "processors/entryexitpoints.h"
 #include "processors/raycaster.h"
@@ -124,10 +126,11 @@ TEST(ReferenceGpu, ProceduralSphereMatchesTheGpu) {
 }
 
 
-/// A Phong-shaded side-by-side render of a procedural volume with the GPU's central filter.
-ImageMetrics phongDifference(const std::string& shape, VoxelType type, const std::string& referenceGradient) {
+/// A Phong-shaded side-by-side render of a volume with the GPU's central filter.
+ImageMetrics phongDifference(std::shared_ptr<Volume> volume, const std::string& name,
+                             const std::string& referenceGradient) {
     auto feed = std::make_unique<VolumeFeed>();
-    feed->volume = generateVolume(shape, glm::ivec3(32), type);
+    feed->volume = std::move(volume);
     SideBySide s(std::move(feed));
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.3; 0.7 0.2 0.4 1 0.6; 1 1 1 1 0.9");
@@ -139,9 +142,14 @@ ImageMetrics phongDifference(const std::string& shape, VoxelType type, const std
     s.run();
     expectFinite(s.cpu->image);
     ImageMetrics m = compareImages(s.gpu->image, s.cpu->image);
-    std::printf("  %s phong, reference gradient %s: rmse %.3g, max %.3g\n", shape.c_str(),
+    std::printf("  %s phong, reference gradient %s: rmse %.3g, max %.3g\n", name.c_str(),
                 referenceGradient.c_str(), m.rmse, m.maxAbs);
     return m;
+}
+
+/// The same for a procedural 32^3 volume.
+ImageMetrics phongDifference(const std::string& shape, VoxelType type, const std::string& referenceGradient) {
+    return phongDifference(generateVolume(shape, glm::ivec3(32), type), shape, referenceGradient);
 }
 
 // Phong on the sphere (uint8 32^3) against the analytic gradient: the GPU's central
@@ -151,6 +159,52 @@ TEST(ReferenceGpu, PhongSphereMatchesTheGpu) {
     ImageMetrics m = phongDifference("sphere", VoxelType::UInt8, "analytic");
     EXPECT_EQ(m.nanPixels, 0u);
     EXPECT_LT(m.rmse, 2e-3);
+}
+
+// Where the volume's axes are the world's and its voxels are cubes, gradientToWorld is c
+// diag(signs) and the shader takes the gradient's world direction from the signs alone
+// (GRADIENT_WORLD_SIGNS); every other placement keeps the matrix. The define's rule, and the
+// sphere shaded under each placement against the reference, which always applies the matrix.
+// Measured RMSE 2e-4 to 1e-3 (bound 2e-3); with the signs ignored the half turn gives 0.082
+// and the mirror 0.086: the normals turn away from the light.
+TEST(ReferenceGpu, PhongFollowsTheVolumesPlacement) {
+    struct Placement {
+        const char* name;
+        glm::mat4 world;
+        glm::vec3 spacing;
+        const char* signs;  // the define, or nullptr
+    };
+    const glm::mat4 quarterTurnZ(glm::vec4(0, 1, 0, 0), glm::vec4(-1, 0, 0, 0), glm::vec4(0, 0, 1, 0),
+                                 glm::vec4(0, 0, 0, 1));
+    const Placement placements[] = {
+        {"identity", glm::mat4(1.0f), glm::vec3(1.0f), "vec3(1.0, 1.0, 1.0)"},
+        {"scaled by 3, 0.5 mm voxels", glm::mat4(glm::vec4(3, 0, 0, 0), glm::vec4(0, 3, 0, 0),
+                                                  glm::vec4(0, 0, 3, 0), glm::vec4(0, 0, 0, 1)),
+         glm::vec3(0.5f), "vec3(1.0, 1.0, 1.0)"},
+        {"half turn about y", glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0),
+                                        glm::vec4(0, 0, -1, 0), glm::vec4(0, 0, 0, 1)),
+         glm::vec3(1.0f), "vec3(-1.0, 1.0, -1.0)"},
+        {"mirrored in x", glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0),
+                                    glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1)),
+         glm::vec3(1.0f), "vec3(-1.0, 1.0, 1.0)"},
+        {"quarter turn about z", quarterTurnZ, glm::vec3(1.0f), nullptr},
+        {"voxels twice as deep", glm::mat4(1.0f), glm::vec3(1.0f, 1.0f, 2.0f), nullptr},
+    };
+    for (const Placement& pl : placements) {
+        auto volume = generateVolume("sphere", glm::ivec3(32), VoxelType::UInt8);
+        volume->setSpacing(pl.spacing);
+        volume->setWorldTransform(pl.world);
+        std::map<std::string, std::string> defines;
+        addGradientWorldDefine(defines, volumeTextureToWorld(*volume), volume->dims());
+        if (pl.signs) {
+            EXPECT_EQ(defines["GRADIENT_WORLD_SIGNS"], pl.signs) << pl.name;
+        } else {
+            EXPECT_EQ(defines.count("GRADIENT_WORLD_SIGNS"), 0u) << pl.name;
+        }
+        ImageMetrics m = phongDifference(std::move(volume), pl.name, "central");
+        EXPECT_EQ(m.nanPixels, 0u) << pl.name;
+        EXPECT_LT(m.rmse, 2e-3) << pl.name;
+    }
 }
 
 // Phong on Marschner-Lobb (uint16 32^3). Against the converged central filter the GPU is
