@@ -499,8 +499,9 @@ void main() {
 #endif
 
     vec4 acc = vec4(0.0);
-    bool hit = false;
-    vec3 firstP = vec3(0.0);
+    // The first contributing sample's ray parameter (2: none yet), for the depth: one min a
+    // sample where a flag and a position took four masked stores (2 % of the instructions).
+    float firstS = 2.0;
     // The loop visits samples [first, end): all of them, or (SKIP_ENDS) those from the first
     // to the last in an occupied brick. Samples jumped over are transparent: the image is
     // the same either way.
@@ -590,10 +591,7 @@ void main() {
         }
 #endif
         if (c.a > 0.0) {
-            if (!hit) {
-                firstP = p;
-                hit = true;
-            }
+            firstS = min(firstS, s);
 #if SHADING
             c.rgb = shadeAt(c.rgb, texel, intensity, p, s, worldStart + worldDir * s);
 #endif
@@ -619,10 +617,7 @@ void main() {
         float intensity;
         vec4 c = classifyAt(p, texel, intensity);
         if (c.a > 0.0) {
-            if (!hit) {
-                firstP = p;
-                hit = true;
-            }
+            firstS = min(firstS, s);
 #if SHADING
             c.rgb = shadeAt(c.rgb, texel, intensity, p, s, worldStart + worldDir * s);
 #endif
@@ -653,8 +648,8 @@ void main() {
     // The depth of the first contributing sample, here rather than where it is found: code
     // in the loop costs llvmpipe on every iteration, skipped branch or not (about 11 % of an
     // unshaded frame; docs/performance.md).
-    if (hit) {
-        vec4 clip = textureToClip * vec4(firstP, 1.0);
+    if (firstS <= 1.0) {
+        vec4 clip = textureToClip * vec4(start + dir * firstS, 1.0);  // the sample's p, to the bit
         gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
     }
 #endif

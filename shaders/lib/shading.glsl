@@ -206,11 +206,11 @@ SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
 // specular terms scale with it, the diffuse cosine is limited to it.
 vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility,
                          float open) {
-    vec3 color = vec3(0.0);
+    vec3 ambient = vec3(0.0);
 #if SHADE_AMBIENT
-    color += shadeAmbient * c * open;
+    ambient = shadeAmbient * c * open;
 #endif
-    if (gradLength < ZERO_GRADIENT) return color;  // no surface: ambient only
+    vec3 color = ambient;
     SurfaceLight s = surfaceLight(gradWorld, x, visibility);
     vec3 N = s.N, L = s.L, V = s.V;
     float att = s.att;
@@ -230,7 +230,10 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
 #endif
     color += att * shadeSpecular * specularPow(dot(N, H)) * open;
 #endif
-    return color;
+    // No surface: ambient only. A select rather than an early return, which costs llvmpipe
+    // its masks on every line after it (3 % of the precomputed MRI's fragment instructions);
+    // what a zero gradient's normalize gives above is discarded here.
+    return gradLength < ZERO_GRADIENT ? ambient : color;
 }
 
 // c: transfer-function color; gradWorld: the world-space gradient, or any positive multiple

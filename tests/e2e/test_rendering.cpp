@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/scene.h"
 #include "tests/e2e/testscene.h"
 
 using namespace lucent;
@@ -82,6 +83,35 @@ TEST(EntryExitPointsTest, CentreRayEntersAndLeavesWhereTheBoxAndTheNearPlaneSay)
     s.run();
     EXPECT_EQ(s.eep->entry.data()->readImage().at(1, 1, 3), 0.0f) << "beside the box";
     EXPECT_EQ(s.eep->exit.data()->readImage().at(1, 1, 3), 0.0f) << "beside the box";
+}
+
+// The image's depth is the window depth of the first sample that contributes. Seen head-on,
+// the centre ray's samples lie at z = 1 - (i + 0.5) / 64 (32 voxels at rate 2); the voxels
+// below k = 24 hold 200 and the TF is transparent under 0.5, so sample 15 (z = 0.758,
+// interpolated value 50) adds nothing and sample 16 (z = 0.742, value 150) is the first.
+// A transparent TF leaves the far plane.
+TEST(RaycasterTest, DepthIsTheFirstContributingSamples) {
+    auto feed = std::make_unique<VolumeFeed>();
+    feed->volume = std::make_shared<Volume>(glm::ivec3(32), VoxelType::UInt8);
+    for (int k = 0; k < 32; ++k)
+        for (int j = 0; j < 32; ++j)
+            for (int i = 0; i < 32; ++i) feed->volume->setVoxel(i, j, k, k < 24 ? 200.0 : 0.0);
+    const std::shared_ptr<Volume> volume = feed->volume;
+    Scene s(std::move(feed));
+    s.net->setImageSize({17, 17});
+    s.eep->camera.fromString("eye=0 0 5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=2.5");
+    s.tf->keys.fromString("0 1 1 1 0; 0.5 1 1 1 0; 0.6 1 1 1 0.5; 1 1 1 1 0.5");
+    s.run();
+    const auto centreDepth = [&] { return s.rc->image.data()->depth().readFloats(1)[8 * 17 + 8]; };
+    const glm::vec4 clip = viewFrame(s.eep->camera.get(), *volume, {17, 17}).textureToClip() *
+                           glm::vec4(0.5f, 0.5f, 1.0f - 16.5f / 64.0f, 1.0f);
+    const float expected = clip.z / clip.w * 0.5f + 0.5f;
+    EXPECT_NEAR(centreDepth(), expected, 1e-5);
+    EXPECT_GT(expected, 0.0f);
+    EXPECT_LT(expected, 1.0f);
+    s.tf->keys.fromString("0 1 1 1 0; 1 1 1 1 0");
+    s.run();
+    EXPECT_EQ(centreDepth(), 1.0f);
 }
 
 // From the centre of the volume, a ray straight ahead crosses half of it.
