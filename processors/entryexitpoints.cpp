@@ -50,9 +50,9 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     if (!entryTarget_) {
         // 16-bit unsigned normalized: the points lie in [0, 1]^3, and 2^-16 of the box is
         // far below a sample step (at 4096 voxels a sixteenth of a voxel), for half the
-        // memory of RGBA32F. Only the entry points have a depth texture (their window depth,
-        // which the one pass writes).
-        entryTarget_ = std::make_shared<RenderTarget>(size, kFormat, 1, RenderTarget::Depth::Texture);
+        // memory of RGBA32F. No depth texture: nothing reads one, and writing the entry's
+        // window depth (gl_FragDepth) took 1 ms of the pass's 3 at 512^2 on llvmpipe.
+        entryTarget_ = std::make_shared<RenderTarget>(size, kFormat, 1, RenderTarget::Depth::None);
         exitTarget_ = std::make_shared<RenderTarget>(size, kFormat, 1, RenderTarget::Depth::None);
     } else {
         entryTarget_->resize(size);
@@ -72,14 +72,13 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     }
     // One pass: the back faces write the exit points and the entry points (computed along
     // each pixel's ray, near-plane clipped) into both targets at once; the box is convex, so
-    // each pixel sees at most one back face. Three passes before (exit, near plane, entry):
-    // 3.7 ms of a 512^2 frame on llvmpipe.
+    // each pixel sees at most one back face, and no depth test is needed. Three passes before
+    // (exit, near plane, entry): 3.7 ms of a 512^2 frame on llvmpipe.
     entryTarget_->clear();
     exitTarget_->clear();
     if (!both_) both_ = std::make_unique<Framebuffer>();
     both_->attachColor(0, exitTarget_->color());
     both_->attachColor(1, entryTarget_->color());
-    both_->attachDepth(entryTarget_->depth());
     both_->setDrawBuffers(2);
     both_->bind(size);
     // A mirroring world transform turns the cube inside out: swap the culled faces.
@@ -87,13 +86,10 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     glEnable(GL_CULL_FACE);
     glCullFace(mirrored ? GL_BACK : GL_FRONT);
     glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);  // depth writes need the test; it always passes
-    glDepthFunc(GL_ALWAYS);
+    glDisable(GL_DEPTH_TEST);
     program->use();
     cube_->bind();
     glDrawElements(GL_TRIANGLES, 36, GL_UNSIGNED_INT, nullptr);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     VertexArray::unbind();
     Framebuffer::unbind();

@@ -18,7 +18,7 @@ class Program;
 /// plane, so rays start at the camera.
 /// Inport   volume: the volume whose box is the proxy geometry.
 /// Outports entry, exit: RGBA16 (unsigned normalized, kFormat), rgb = texture coordinate in
-///          [0, 1], a = 1 on valid rays; only entry has a depth texture (its window depth).
+///          [0, 1], a = 1 on valid rays; no depth textures.
 /// Properties:
 ///   camera  the view (link it with the raycaster's camera).
 class EntryExitPoints : public Processor {

@@ -3,11 +3,9 @@
 // the pixel's ray from the camera enters the box, or crosses the near plane where that is
 // later (a camera inside the volume, or a near plane cutting the box). The ray is built from
 // the camera frame and the exit point, not by unprojecting through inverse(P V): with the tiny
-// near plane of a camera inside the volume that inverse is ill-conditioned in float. The
-// entry's window depth goes to the entry target's depth texture.
+// near plane of a camera inside the volume that inverse is ill-conditioned in float.
 #include "lib/box.glsl"
 in vec3 texCoord;
-uniform mat4 textureToClip;
 uniform mat4 textureToWorld;
 uniform mat4 worldToTexture;
 uniform vec3 eye;
@@ -32,6 +30,4 @@ void main() {
     // t beyond the exit: a ray that grazes an edge (no length either way).
     vec3 entry = clamp(o + min(t, 1.0) * d, 0.0, 1.0);
     entryPoint = vec4(entry, t <= 1.0 ? 1.0 : 0.0);
-    vec4 clip = textureToClip * vec4(entry, 1.0);
-    gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
 }

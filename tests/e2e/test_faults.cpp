@@ -238,15 +238,15 @@ TEST(FaultTest, JsonReportsGpuBytesPerProcessorAndTheBudgets) {
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_TRUE(contains(r.out, "\"memory_budget_bytes\":2147483648")) << r.out;
     EXPECT_TRUE(contains(r.out, "\"gpu_memory_budget_bytes\":1073741824")) << r.out;
-    // EntryExitPoints holds two 64x64 RGBA16 targets, the entry one with a 32-bit depth:
-    // 64*64*(8+4 + 8) bytes, plus its box geometry.
+    // EntryExitPoints holds two 64x64 RGBA16 targets without depth: 64*64*(8 + 8) bytes,
+    // plus its box geometry.
     auto at = r.out.find("\"name\":\"eep\"");
     ASSERT_NE(at, std::string::npos) << r.out;
     auto bytesAt = r.out.find("\"gpu_bytes\":", at);
     ASSERT_NE(bytesAt, std::string::npos) << r.out;
     long long bytes = std::stoll(r.out.substr(bytesAt + 12));
-    EXPECT_GE(bytes, 64 * 64 * 20);
-    EXPECT_LT(bytes, 64 * 64 * 20 + 4096);
+    EXPECT_GE(bytes, 64 * 64 * 16);
+    EXPECT_LT(bytes, 64 * 64 * 16 + 4096);
     fs::remove_all(dir);
 }
 
