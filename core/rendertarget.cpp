@@ -1,5 +1,7 @@
 #include "core/rendertarget.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/gl/glbuffer.h"
 #include "core/gl/glprogram.h"
@@ -70,8 +72,48 @@ Image RenderTarget::readImage(int i) const {
     return img;
 }
 
-void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty) {
+std::optional<glm::ivec4> boxPixelRect(const glm::mat4& boxToClip, glm::ivec2 size) {
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec4 c = boxToClip * glm::vec4(float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1), 1.0f);
+        if (!(c.w > 1e-6f)) return std::nullopt;
+        const glm::vec2 ndc = glm::vec2(c) / c.w;
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+    }
+    // NDC [-1, 1] to pixels; a pixel more each way for the rounding of the corners.
+    const glm::vec2 s(size);
+    const glm::vec2 a = glm::floor((lo * 0.5f + 0.5f) * s) - 1.0f;
+    const glm::vec2 b = glm::ceil((hi * 0.5f + 0.5f) * s) + 1.0f;
+    const glm::ivec2 x0 = glm::ivec2(glm::clamp(a, glm::vec2(0.0f), s));
+    const glm::ivec2 x1 = glm::ivec2(glm::clamp(b, glm::vec2(0.0f), s));
+    return glm::ivec4(x0, glm::max(x1, x0));
+}
+
+void clearOutside(const RenderTarget& target, const glm::vec4& c, const glm::ivec4& dirty,
+                  const glm::ivec4& keep) {
+    // dirty minus keep as up to four bands: below and above keep, then left and right of it.
+    const int y0 = std::clamp(keep[1], dirty[1], dirty[3]), y1 = std::clamp(keep[3], y0, dirty[3]);
+    const glm::ivec4 bands[4] = {{dirty[0], dirty[1], dirty[2], y0},
+                                 {dirty[0], y1, dirty[2], dirty[3]},
+                                 {dirty[0], y0, std::clamp(keep[0], dirty[0], dirty[2]), y1},
+                                 {std::clamp(keep[2], dirty[0], dirty[2]), y0, dirty[2], y1}};
+    glEnable(GL_SCISSOR_TEST);
+    for (const glm::ivec4& b : bands) {
+        if (b[2] <= b[0] || b[3] <= b[1]) continue;
+        glScissor(b[0], b[1], b[2] - b[0], b[3] - b[1]);
+        target.clear(c);
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
+                          const std::optional<glm::ivec4>& scissor) {
     target.activate();
+    if (scissor) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor((*scissor)[0], (*scissor)[1], (*scissor)[2] - (*scissor)[0], (*scissor)[3] - (*scissor)[1]);
+    }
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     // Depth is written by the shader (first hit); the test must not discard fragments.
@@ -82,6 +124,7 @@ void drawDepthWritingPass(const RenderTarget& target, Program& program, const Ve
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthFunc(GL_LESS);
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
     VertexArray::unbind();
     RenderTarget::deactivate();
 }

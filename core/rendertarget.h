@@ -2,6 +2,7 @@
 // An image on the GPU: float color (RGBA32F by default) plus a depth texture, in one FBO;
 // or color only, where nothing depth-tests against it.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <GL/glew.h>
@@ -43,6 +44,12 @@ public:
     /// Color attachment i as an image with the top row first.
     Image readImage(int i = 0) const;
 
+    /// Set by a producer that drew the unit box [0,1]^3 into this target with this transform
+    /// to clip space (EntryExitPoints): nothing it wrote lies outside the box's projection
+    /// (boxPixelRect).
+    const std::optional<glm::mat4>& boxToClip() const { return boxToClip_; }
+    void setBoxToClip(const std::optional<glm::mat4>& m) { boxToClip_ = m; }
+
 private:
     void allocate();
     glm::ivec2 size_;
@@ -51,12 +58,26 @@ private:
     std::vector<std::unique_ptr<Texture2D>> colors_;
     std::unique_ptr<Texture2D> depth_;
     Framebuffer fbo_;
+    std::optional<glm::mat4> boxToClip_;
 };
+
+/// The pixels (x0, y0, x1, y1: the half-open rectangle [x0, x1) x [y0, y1), GL's rows) of an
+/// image of `size` that hold every pixel the unit box covers when drawn with `boxToClip`: the
+/// bounds of its projected corners, a pixel wider on each side. Nothing where a corner lies at
+/// or behind the eye's plane (the projection is then not their hull): every pixel may be.
+std::optional<glm::ivec4> boxPixelRect(const glm::mat4& boxToClip, glm::ivec2 size);
 
 /// A ray caster's pass: `program` (fullscreen.vert and a fragment shader that writes
 /// gl_FragDepth) over every pixel of `target`, with `empty` bound as the attribute-less vertex
 /// array. No blending or culling; depth is written as the shader says (the test always
 /// passes). Leaves the default state behind: depth test off, GL_LESS, no target bound.
-void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty);
+/// Clears the pixels of the rectangle `dirty` that lie outside the rectangle `keep` (x0, y0,
+/// x1, y1 as boxPixelRect gives them) to `c`, and their depth to 1.
+void clearOutside(const RenderTarget& target, const glm::vec4& c, const glm::ivec4& dirty,
+                  const glm::ivec4& keep);
+/// With `scissor` (boxPixelRect's rectangle), only the pixels in it: the others keep what they
+/// hold.
+void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
+                          const std::optional<glm::ivec4>& scissor = std::nullopt);
 
 }  // namespace lucent

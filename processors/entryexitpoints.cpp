@@ -93,6 +93,9 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     glDisable(GL_CULL_FACE);
     VertexArray::unbind();
     Framebuffer::unbind();
+    // A ray caster may leave out the pixels beyond the box's projection (boxPixelRect).
+    entryTarget_->setBoxToClip(frame.textureToClip());
+    exitTarget_->setBoxToClip(frame.textureToClip());
     entry.setData(entryTarget_);
     exit.setData(exitTarget_);
 }

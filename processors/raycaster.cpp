@@ -260,8 +260,9 @@ void Raycaster::readSampleCounter(ProcessContext& ctx) const {
 
 void Raycaster::process(ProcessContext& ctx) {
     Inputs in = gatherInputs();
-    if (!target_) target_ = std::make_shared<RenderTarget>(in.size);
-    else target_->resize(in.size);
+    bool fresh = !target_;
+    if (fresh) target_ = std::make_shared<RenderTarget>(in.size);
+    else fresh = target_->resize(in.size);
 
     updateOccupancy(in);  // before the defines: emptySpaceMode auto looks at it
     const auto defines = definesFor(in);
@@ -271,7 +272,29 @@ void Raycaster::process(ProcessContext& ctx) {
     bindInputs(in);
     resetSampleCounter();
 
-    drawDepthWritingPass(*target_, *program, *empty_);
+    // Where the entry points come from the box's projection (EntryExitPoints), the pass covers
+    // only the rectangle around it; the pixels beyond hold the background and the far depth.
+    // A pixel without a ray still runs the whole shader on llvmpipe, masked, with the rest of
+    // its SIMD group (an early return is no branch there): 12-19 ms of a 512^2 frame that
+    // looks past the volume. Only the part of the last pass's rectangle that this one leaves
+    // out is cleared (a whole clear of the target costs llvmpipe about 1 ms), everything once
+    // where the target or the background is new. The box's own faces would leave out more
+    // pixels, but llvmpipe rasterizes them at a higher cost than it saves (+25 % on the MRI).
+    const glm::ivec4 whole(0, 0, in.size.x, in.size.y);
+    const std::optional<glm::ivec4> rect =
+        in.entry->boxToClip() ? boxPixelRect(*in.entry->boxToClip(), in.size) : std::nullopt;
+    const glm::vec4 bg = background.get();
+    const glm::vec4 cleared(glm::vec3(bg) * bg.a, bg.a);  // overBackground(0, bg), to the bit
+    if (rect) {
+        if (fresh || !written_ || cleared != clearedTo_) {
+            target_->clear(cleared);
+        } else {
+            clearOutside(*target_, cleared, *written_, *rect);
+        }
+        clearedTo_ = cleared;
+    }
+    written_ = rect ? *rect : whole;
+    drawDepthWritingPass(*target_, *program, *empty_, rect);
     readSampleCounter(ctx);
     reportSkipping(ctx, skipsEndsOnly());
     image.setData(target_);

@@ -1,6 +1,7 @@
 #pragma once
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/colorbleedingdata.h"
@@ -152,6 +153,10 @@ protected:
     OccupancyCache occupancy_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
+    // The rectangle the last pass wrote (boxPixelRect; the whole target without one), and the
+    // color the target's other pixels were cleared to.
+    std::optional<glm::ivec4> written_;
+    glm::vec4 clearedTo_{0.0f};
 };
 
 }  // namespace lucent

@@ -114,6 +114,55 @@ TEST(RaycasterTest, DepthIsTheFirstContributingSamples) {
     EXPECT_EQ(centreDepth(), 1.0f);
 }
 
+// The Raycaster runs only over the rectangle around the box's projection (boxPixelRect) and
+// keeps the background beyond it, clearing only what the last frame wrote there: after the
+// camera moves the box into a corner, and after the background changes, the image and its
+// depth are those of a fresh render of the same view, to the bit.
+TEST(RaycasterTest, PixelsBeyondTheBoxKeepTheBackgroundAcrossFrames) {
+    const char* wide = "eye=0.5 0.3 3.5;center=0 0 0;up=0 1 0;fovy=40";
+    const char* corner = "eye=0 0 12;center=2.5 2 0;up=0 1 0;fovy=30";
+    const auto render = [](Scene& s, const char* camera, const char* background) {
+        s.eep->camera.fromString(camera);
+        s.rc->background.fromString(background);
+        s.run();
+        return std::make_pair(s.grab->image, s.rc->image.data()->depth().readFloats(1));
+    };
+    const auto sphere = [] {
+        auto src = std::make_unique<VolumeSource>();
+        src->generator.set("sphere");
+        src->size.set(24);
+        return src;
+    };
+    const auto setUp = [](Scene& s) {
+        s.net->setImageSize({64, 48});
+        s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.5; 1 1 1 1 0.9");
+    };
+    using Frame = std::pair<Image, std::vector<float>>;
+    Frame moved, recolored, back;
+    {
+        Scene moving(sphere());  // one context at a time
+        setUp(moving);
+        render(moving, wide, "0.1 0.2 0.3 1");
+        moved = render(moving, corner, "0.1 0.2 0.3 1");
+        // The corner view leaves most of the image out of the rectangle: the clear is tested.
+        const auto small = boxPixelRect(*moving.eep->entry.data()->boxToClip(), {64, 48});
+        ASSERT_TRUE(small.has_value());
+        EXPECT_GT((*small)[2], (*small)[0]);
+        EXPECT_LT(((*small)[2] - (*small)[0]) * ((*small)[3] - (*small)[1]), 64 * 48 / 4);
+        recolored = render(moving, corner, "0.5 0.4 0.3 0.8");
+        back = render(moving, wide, "0.5 0.4 0.3 0.8");
+    }
+    for (const auto& [camera, background, got] :
+         {std::tuple{corner, "0.1 0.2 0.3 1", &moved}, std::tuple{corner, "0.5 0.4 0.3 0.8", &recolored},
+          std::tuple{wide, "0.5 0.4 0.3 0.8", &back}}) {
+        Scene fresh(sphere());
+        setUp(fresh);
+        const Frame want = render(fresh, camera, background);
+        EXPECT_EQ(got->first.pixels, want.first.pixels) << camera << ", background " << background;
+        EXPECT_EQ(got->second, want.second) << camera << ", background " << background;
+    }
+}
+
 // From the centre of the volume, a ray straight ahead crosses half of it.
 TEST(RaycasterTest, CameraInsideTheVolumeStartsRaysAtTheEye) {
     Scene s(constantVolume(16, 128));
