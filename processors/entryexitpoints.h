@@ -37,7 +37,7 @@ public:
     CameraProperty camera;
 
 private:
-    std::unique_ptr<Framebuffer> both_;  // the exit and entry colors and the entry's depth
+    std::unique_ptr<Framebuffer> both_;  // the exit and entry colors
     std::unique_ptr<VertexArray> cube_;
     std::unique_ptr<Buffer> vertices_;
     std::unique_ptr<Buffer> indices_;

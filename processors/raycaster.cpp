@@ -260,9 +260,14 @@ void Raycaster::readSampleCounter(ProcessContext& ctx) const {
 
 void Raycaster::process(ProcessContext& ctx) {
     Inputs in = gatherInputs();
-    bool fresh = !target_;
-    if (fresh) target_ = std::make_shared<RenderTarget>(in.size);
-    else fresh = target_->resize(in.size);
+    // New textures hold anything: nothing of them counts as cleared (written_, below), even
+    // where this frame throws before its pass.
+    if (!target_) {
+        target_ = std::make_shared<RenderTarget>(in.size);
+        written_.reset();
+    } else if (target_->resize(in.size)) {
+        written_.reset();
+    }
 
     updateOccupancy(in);  // before the defines: emptySpaceMode auto looks at it
     const auto defines = definesFor(in);
@@ -286,7 +291,7 @@ void Raycaster::process(ProcessContext& ctx) {
     const glm::vec4 bg = background.get();
     const glm::vec4 cleared(glm::vec3(bg) * bg.a, bg.a);  // overBackground(0, bg), to the bit
     if (rect) {
-        if (fresh || !written_ || cleared != clearedTo_) {
+        if (!written_ || cleared != clearedTo_) {
             target_->clear(cleared);
         } else {
             clearOutside(*target_, cleared, *written_, *rect);

@@ -153,8 +153,9 @@ protected:
     OccupancyCache occupancy_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
-    // The rectangle the last pass wrote (boxPixelRect; the whole target without one), and the
-    // color the target's other pixels were cleared to.
+    // The rectangle the last pass wrote (boxPixelRect; the whole target without one; nothing
+    // where the target is new and all of it must be cleared), and the color the target's
+    // other pixels were cleared to.
     std::optional<glm::ivec4> written_;
     glm::vec4 clearedTo_{0.0f};
 };

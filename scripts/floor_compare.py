@@ -24,6 +24,8 @@ MODES = [
      ["raycaster.shading=none", "raycaster.emptySpaceSkipping=false"]),
     ("unshaded", "showcase.xml", ["raycaster.shading=none"]),
     ("Blinn-Phong, precomputed gradients", "mri-precomputed.xml", []),
+    ("Blinn-Phong, 8-bit precomputed gradients (`gradients.format=unorm8`)", "mri-precomputed.xml",
+     ["gradients.format=unorm8"]),
     ("Blinn-Phong, central differences", "mri-phong.xml", []),
 ]
 
