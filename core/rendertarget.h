@@ -67,16 +67,17 @@ private:
 /// or behind the eye's plane (the projection is then not their hull): every pixel may be.
 std::optional<glm::ivec4> boxPixelRect(const glm::mat4& boxToClip, glm::ivec2 size);
 
-/// A ray caster's pass: `program` (fullscreen.vert and a fragment shader that writes
-/// gl_FragDepth) over every pixel of `target`, with `empty` bound as the attribute-less vertex
-/// array. No blending or culling; depth is written as the shader says (the test always
-/// passes). Leaves the default state behind: depth test off, GL_LESS, no target bound.
 /// Clears the pixels of the rectangle `dirty` that lie outside the rectangle `keep` (x0, y0,
 /// x1, y1 as boxPixelRect gives them) to `c`, and their depth to 1.
 void clearOutside(const RenderTarget& target, const glm::vec4& c, const glm::ivec4& dirty,
                   const glm::ivec4& keep);
-/// With `scissor` (boxPixelRect's rectangle), only the pixels in it: the others keep what they
-/// hold.
+
+/// A ray caster's pass: `program` (fullscreen.vert and a fragment shader that writes
+/// gl_FragDepth) over every pixel of `target`, or with `scissor` (boxPixelRect's rectangle)
+/// over the pixels in it only, the others keeping what they hold; `empty` bound as the
+/// attribute-less vertex array. No blending or culling; depth is written as the shader says
+/// (the test always passes). Leaves the default state behind: depth and scissor tests off,
+/// GL_LESS, no target bound.
 void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
                           const std::optional<glm::ivec4>& scissor = std::nullopt);
 

@@ -58,9 +58,10 @@ void EntryExitPoints::process(ProcessContext& ctx) {
         entryTarget_->resize(size);
         exitTarget_->resize(size);
     }
-    ViewFrame frame = viewFrame(camera.get(), *vol, size);
+    const ViewFrame frame = viewFrame(camera.get(), *vol, size);
+    const glm::mat4 textureToClip = frame.textureToClip();
     auto program = ctx.shaders->program({"entryexit.vert", "entryexit.frag", "", {}});
-    program->setUniform("textureToClip", frame.textureToClip());
+    program->setUniform("textureToClip", textureToClip);
     {
         const Camera& cam = camera.get();
         program->setUniform("textureToWorld", frame.textureToWorld);
@@ -94,8 +95,8 @@ void EntryExitPoints::process(ProcessContext& ctx) {
     VertexArray::unbind();
     Framebuffer::unbind();
     // A ray caster may leave out the pixels beyond the box's projection (boxPixelRect).
-    entryTarget_->setBoxToClip(frame.textureToClip());
-    exitTarget_->setBoxToClip(frame.textureToClip());
+    entryTarget_->setBoxToClip(textureToClip);
+    exitTarget_->setBoxToClip(textureToClip);
     entry.setData(entryTarget_);
     exit.setData(exitTarget_);
 }

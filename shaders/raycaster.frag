@@ -252,11 +252,13 @@ vec3 worldAlong(vec3 along) {
 #endif
 }
 
-// The voxel-unit gradient g itself.
+#ifdef SHADE_FUNCTION
+// The voxel-unit gradient g itself, for a plugin's SHADE_FUNCTION (shade, below).
 vec3 gradientOf(vec3 along, float len) {
     float a = length(along);
     return a > 0.0 ? along * (len / a) : vec3(0.0);
 }
+#endif
 #endif
 
 #if SHADING
@@ -649,7 +651,7 @@ void main() {
     // in the loop costs llvmpipe on every iteration, skipped branch or not (about 11 % of an
     // unshaded frame; docs/performance.md).
     if (firstS <= 1.0) {
-        vec4 clip = textureToClip * vec4(start + dir * firstS, 1.0);  // the sample's p, to the bit
+        vec4 clip = textureToClip * vec4(start + dir * firstS, 1.0);  // the sample's p, as written there
         gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
     }
 #endif
