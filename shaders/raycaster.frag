@@ -541,6 +541,9 @@ void main() {
     float previous = 0.0;       // ray parameter of the last sample on the ray's own side
     float across = 0.0;         // and of the first sample across
 #endif
+#if defined(SKIP_EMPTY) && !SKIP_ENDS
+    BoxRay emptyRay = boxRay(start, dir);  // for the brick jumps in the loop
+#endif
     for (int i = first; i < end; ++i) {
         // Midpoint rule: sample i sits at the centre of its step.
         float s = (float(i) + 0.5) / perUnit;
@@ -559,7 +562,7 @@ void main() {
             if (emptyRegion(p, lo, hi)) {
                 // Every sample up to where the ray leaves the empty box is transparent: go
                 // on with the first sample beyond, on the same sample grid.
-                int last = lastSampleInBrick(boxExit(start, dir, lo, hi) * perUnit, i, n);
+                int last = lastSampleInBrick(boxExit(emptyRay, lo, hi) * perUnit, i, n);
 #if RAY_SPAWN
                 if (!spawned) previous = (float(last) + 0.5) / perUnit;
 #endif

@@ -25,3 +25,38 @@ float boxEntry(vec3 o, vec3 d, vec3 lo, vec3 hi) {
     }
     return s;
 }
+
+// A ray prepared once for many slab tests against boxes along it (the brick jumps of
+// empty-space skipping, lib/emptyspace.glsl): 1 / d per axis and which face each axis leaves
+// by, so that a test is a select, a subtraction and a multiplication per axis where the
+// general one above takes two divisions and its branches' selects (llvmpipe computes both
+// sides of every `if`). An axis along which the ray does not move (d = 0, or NaN) limits
+// nothing, as above. The parameters differ from boxExit's quotients by rounding only: a
+// brick jump may land within a few ulps of a brick's face, which the bricks' one-voxel apron
+// covers (core/emptyspace.h).
+struct BoxRay {
+    vec3 o;
+    vec3 inv;     // 1 / d where the ray moves, else 1
+    bvec3 up;     // d > 0: leaves by the hi face, enters by the lo face
+    bvec3 moves;  // |d| > 0
+};
+
+BoxRay boxRay(vec3 o, vec3 d) {
+    BoxRay r;
+    r.o = o;
+    r.up = greaterThan(d, vec3(0.0));
+    r.moves = lessThan(vec3(0.0), abs(d));  // false for NaN too
+    r.inv = 1.0 / mix(vec3(1.0), d, r.moves);
+    return r;
+}
+
+// boxExit and boxEntry of the ray r was made from.
+float boxExit(BoxRay r, vec3 lo, vec3 hi) {
+    vec3 s = mix(vec3(1e30), (mix(lo, hi, r.up) - r.o) * r.inv, r.moves);
+    return min(s.x, min(s.y, s.z));
+}
+
+float boxEntry(BoxRay r, vec3 lo, vec3 hi) {
+    vec3 s = mix(vec3(-1e30), (mix(hi, lo, r.up) - r.o) * r.inv, r.moves);
+    return max(s.x, max(s.y, s.z));
+}

@@ -65,12 +65,13 @@ int lastSampleInBrick(float leave, int i, int n) {
 // sample in an occupied brick (first = end: none): the empty bricks at both ends, jumped over
 // box by box (emptyRegion) from either end of the ray.
 void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, out int end) {
+    BoxRay ray = boxRay(start, dir);  // every jump below is along it
     first = 0;
     while (first < n) {
         vec3 lo, hi;
         if (!emptyRegion(start + dir * ((float(first) + 0.5) / perUnit), lo, hi)) break;
         // Every sample up to where the ray leaves the empty box lies in it.
-        first = lastSampleInBrick(boxExit(start, dir, lo, hi) * perUnit, first, n) + 1;
+        first = lastSampleInBrick(boxExit(ray, lo, hi) * perUnit, first, n) + 1;
     }
     first = min(first, n);  // the last brick may reach beyond the ray's last sample
     end = n;
@@ -78,7 +79,7 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
         vec3 lo, hi;
         if (!emptyRegion(start + dir * ((float(end - 1) + 0.5) / perUnit), lo, hi)) break;
         // And every sample from where it enters the empty box.
-        float enter = clamp(boxEntry(start, dir, lo, hi) * perUnit - 0.5, -1.0, float(n));
+        float enter = clamp(boxEntry(ray, lo, hi) * perUnit - 0.5, -1.0, float(n));
         end = max(min(int(floor(enter)) + 1, end - 1), first);
     }
 }

@@ -102,6 +102,8 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     bool skip = !opaque || shadowRayThreshold > 0.0;
 #if SKIP_ENDS
     if (skip) skipEmptyEnds(o, u * len, n, perUnit, first, end);
+#else
+    BoxRay emptyRay = boxRay(o, u);  // for the brick jumps in the loop
 #endif
 #endif
     for (int i = first; i < end; ++i) {
@@ -109,7 +111,7 @@ float shadowRayVisibility(vec3 p, bool opaque) {
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
         vec3 lo, hi;
         if (skip && emptyRegion(q, lo, hi)) {
-            i = lastSampleInBrick(boxExit(o, u, lo, hi) / dt, i, n);
+            i = lastSampleInBrick(boxExit(emptyRay, lo, hi) / dt, i, n);
             continue;
         }
 #endif
