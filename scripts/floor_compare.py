@@ -27,6 +27,10 @@ MODES = [
     ("Blinn-Phong, 8-bit precomputed gradients (`gradients.format=unorm8`)", "mri-precomputed.xml",
      ["gradients.format=unorm8"]),
     ("Blinn-Phong, central differences", "mri-phong.xml", []),
+    # The same shaded samples over whole rays: what a shaded sample costs without the
+    # per-ray work of skipping spread over fewer samples.
+    ("Blinn-Phong, 8-bit precomputed gradients, skipping off", "mri-precomputed.xml",
+     ["gradients.format=unorm8", "raycaster.emptySpaceSkipping=false"]),
 ]
 
 
