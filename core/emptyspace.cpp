@@ -15,6 +15,19 @@
 
 namespace lucent {
 
+namespace {
+
+/// Bricks in a grid of `bricks`, and the flat index of brick (x, y, z), x fastest: the order
+/// of BrickRanges::range, of occupancy lists and of the occupancy texture's texels.
+std::size_t brickCount(glm::ivec3 bricks) {
+    return std::size_t(bricks.x) * std::size_t(bricks.y) * std::size_t(bricks.z);
+}
+std::size_t brickIndex(glm::ivec3 bricks, int x, int y, int z) {
+    return (std::size_t(z) * std::size_t(bricks.y) + std::size_t(y)) * std::size_t(bricks.x) + std::size_t(x);
+}
+
+}  // namespace
+
 BrickRanges computeBrickRanges(const Volume& volume, int brickSize) {
     BrickRanges r;
     r.brickSize = std::max(1, brickSize);
@@ -66,15 +79,12 @@ BrickRanges coarsenBrickRanges(const BrickRanges& fine) {
     BrickRanges r;
     r.brickSize = 2 * fine.brickSize;
     r.bricks = (fine.bricks + 1) / 2;
-    r.range.assign(std::size_t(r.bricks.x) * std::size_t(r.bricks.y) * std::size_t(r.bricks.z),
-                   glm::vec2(INFINITY, -INFINITY));
+    r.range.assign(brickCount(r.bricks), glm::vec2(INFINITY, -INFINITY));
     for (int z = 0; z < fine.bricks.z; ++z)
         for (int y = 0; y < fine.bricks.y; ++y)
             for (int x = 0; x < fine.bricks.x; ++x) {
-                const glm::vec2 f = fine.range[(std::size_t(z) * std::size_t(fine.bricks.y) + std::size_t(y)) *
-                                                   std::size_t(fine.bricks.x) + std::size_t(x)];
-                glm::vec2& c = r.range[(std::size_t(z / 2) * std::size_t(r.bricks.y) + std::size_t(y / 2)) *
-                                           std::size_t(r.bricks.x) + std::size_t(x / 2)];
+                const glm::vec2 f = fine.range[brickIndex(fine.bricks, x, y, z)];
+                glm::vec2& c = r.range[brickIndex(r.bricks, x / 2, y / 2, z / 2)];
                 c = glm::vec2(std::min(c.x, f.x), std::max(c.y, f.y));
             }
     return r;
@@ -105,7 +115,7 @@ std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const Transf
 }
 
 std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks) {
-    const std::size_t count = std::size_t(bricks.x) * std::size_t(bricks.y) * std::size_t(bricks.z);
+    const std::size_t count = brickCount(bricks);
     if (occupied.size() != count)
         throw Error("emptyDistance: " + std::to_string(occupied.size()) + " bricks for a grid of " +
                     formatSize(bricks));
@@ -130,7 +140,7 @@ std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupie
                         if (nx < 0 || ny < 0 || nz < 0 || nx >= bricks.x || ny >= bricks.y ||
                             nz >= bricks.z)
                             continue;
-                        const std::size_t n = std::size_t(nz) * sxy + std::size_t(ny) * sx + std::size_t(nx);
+                        const std::size_t n = brickIndex(bricks, nx, ny, nz);
                         if (distance[n] != 255) continue;
                         distance[n] = std::uint8_t(d);
                         next.push_back(n);
@@ -143,29 +153,26 @@ std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupie
 
 std::vector<std::uint8_t> subBrickMasks(const std::vector<std::uint8_t>& subOccupied,
                                         glm::ivec3 subBricks, glm::ivec3 bricks) {
-    const std::size_t count = std::size_t(subBricks.x) * std::size_t(subBricks.y) * std::size_t(subBricks.z);
-    if (subOccupied.size() != count || (subBricks + 1) / 2 != bricks)
+    if (subOccupied.size() != brickCount(subBricks) || (subBricks + 1) / 2 != bricks)
         throw Error("subBrickMasks: " + std::to_string(subOccupied.size()) + " sub-bricks for a grid of " +
                     formatSize(subBricks) + " under " + formatSize(bricks));
-    std::vector<std::uint8_t> masks(std::size_t(bricks.x) * std::size_t(bricks.y) * std::size_t(bricks.z), 0);
+    std::vector<std::uint8_t> masks(brickCount(bricks), 0);
     for (int z = 0; z < subBricks.z; ++z)
         for (int y = 0; y < subBricks.y; ++y)
             for (int x = 0; x < subBricks.x; ++x) {
-                if (!subOccupied[(std::size_t(z) * std::size_t(subBricks.y) + std::size_t(y)) *
-                                     std::size_t(subBricks.x) + std::size_t(x)])
-                    continue;
-                masks[(std::size_t(z / 2) * std::size_t(bricks.y) + std::size_t(y / 2)) * std::size_t(bricks.x) +
-                      std::size_t(x / 2)] |= std::uint8_t(1u << ((x & 1) + 2 * (y & 1) + 4 * (z & 1)));
+                if (!subOccupied[brickIndex(subBricks, x, y, z)]) continue;
+                masks[brickIndex(bricks, x / 2, y / 2, z / 2)] |=
+                    std::uint8_t(1u << ((x & 1) + 2 * (y & 1) + 4 * (z & 1)));
             }
     return masks;
 }
 
 double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks) {
-    if (occupied.size() != std::size_t(bricks.x) * bricks.y * bricks.z)
+    if (occupied.size() != brickCount(bricks))
         throw Error("interiorEmptyFraction: " + std::to_string(occupied.size()) +
                     " bricks for a grid of " + formatSize(bricks));
     auto at = [&](glm::ivec3 c) {
-        return occupied[(std::size_t(c.z) * bricks.y + c.y) * bricks.x + c.x] != 0;
+        return occupied[brickIndex(bricks, c.x, c.y, c.z)] != 0;
     };
     long long span = 0, empty = 0;
     for (int axis = 0; axis < 3; ++axis) {
