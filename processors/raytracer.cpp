@@ -47,12 +47,12 @@ void RayTracer::process(ProcessContext& ctx) {
     frame.regions = parseIndexRegions(rt.indexRegions.get());
     int passes = 0;
     skippedEnds_ = false;
+    fixedStep_ = false;
     trace(ctx, in, frame, 0, 0, passes);
     readSampleCounter(ctx);
     reportSkipping(ctx, skippedEnds_);
     ctx.stats["passes"] = passes;
-    // The rays that look for no hit (the last generation) take whole steps at power-of-two rates.
-    ctx.stats["fixedStep"] = definesFor(in).count("FIXED_STEP") ? 1.0 : 0.0;
+    ctx.stats["fixedStep"] = fixedStep_ ? 1.0 : 0.0;
     image.setData(target_);
 }
 
@@ -96,6 +96,9 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     const bool refract = spawn && defines.count("SPAWN_REFRACT");
     auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", defines});
     if (defines.count("SKIP_ENDS")) skippedEnds_ = true;
+    // Only rays that look for no hit (the last generation) take whole steps at power-of-two
+    // rates: raycaster.frag leaves FIXED_STEP out with RAY_SPAWN.
+    if (defines.count("FIXED_STEP") && !spawn) fixedStep_ = true;
     setUniforms(*program, in);
     frame.set(*program, rt);
     bindInputs(in);

@@ -61,6 +61,7 @@ private:
                int kind, int& passes);
     std::array<Generation, 4> generations_;  // [k]: the rays written by generation k - 1
     bool skippedEnds_ = false;  // a pass of this frame skipped at the rays' ends only
+    bool fixedStep_ = false;    // a pass of this frame took whole steps (FIXED_STEP)
 };
 
 }  // namespace lucent

@@ -146,8 +146,10 @@ TEST(RayTracer, DepthZeroAndZeroWeightsEqualTheRaycaster) {
     s.rt().rt.transmissivity.set(0.0f);
     EvaluationReport rep = s.traced.run();
     expectClose(s.traced.grab->image, s.plain.grab->image, 1.0 / 255.0, "depth 2, r = t = 0");
-    // No secondary ray has weight: their passes are left out.
+    // No secondary ray has weight: their passes are left out. The one pass looks for hits,
+    // so its steps divide the rays evenly: no whole steps this frame (fixedStep 0).
     EXPECT_EQ(rep.find("raycaster")->stats.at("passes"), 1.0);
+    EXPECT_EQ(rep.find("raycaster")->stats.at("fixedStep"), 0.0);
 }
 
 // n_outside = n_inside: the refracted ray goes straight on, so t = 1 re-casts the rest of
@@ -165,6 +167,8 @@ TEST(RayTracer, EqualIndicesRefractStraightThrough) {
     s.rt().rt.indexInside.set(1.3f);
     EvaluationReport rep = s.traced.run();
     EXPECT_EQ(rep.find("raycaster")->stats.at("passes"), 2.0);
+    // The refracted rays look for no hit: whole steps at rate 8.
+    EXPECT_EQ(rep.find("raycaster")->stats.at("fixedStep"), 1.0);
     expectClose(s.traced.grab->image, s.plain.grab->image, 2e-3, "n1 = n2");
     Image straight = s.traced.grab->image;
     // Against that, real glass bends the rays: the image changes.
