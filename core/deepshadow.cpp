@@ -37,8 +37,29 @@ struct PointList {
 
 std::vector<DeepShadowPoint> sampleTransmittance(double s0, double s1, double voxelsPerDepth,
                                                  double rate,
-                                                 const std::function<double(double)>& alpha) {
+                                                 const std::function<double(double)>& alpha,
+                                                 std::optional<int> wholeStepExponent) {
     double L = (s1 - s0) * voxelsPerDepth;
+    if (wholeStepExponent) {
+        const double total = L * rate, dt = std::ldexp(1.0, -*wholeStepExponent);
+        std::vector<DeepShadowPoint> samples{{s0, 1.0}};
+        if (!(total > 0.0)) return samples;
+        const int n = int(std::floor(total));
+        const double h = (s1 - s0) / total;
+        samples.reserve(std::size_t(n) + 2);
+        double T = 1.0;
+        for (int i = 0; i < n; ++i) {
+            double a = alpha(s0 + (double(i) + 0.5) * h);
+            if (a > 0.0) T *= std::pow(std::max(1.0 - a, 0.0), dt);
+            samples.push_back({s0 + double(i + 1) * h, T});
+        }
+        if (total > double(n)) {
+            double a = alpha(0.5 * (s0 + double(n) * h + s1));
+            if (a > 0.0) T *= std::pow(std::max(1.0 - a, 0.0), (total - double(n)) * dt);
+            samples.push_back({s1, T});
+        }
+        return samples;
+    }
     double nd = std::ceil(L * rate);
     int n = !(nd >= 1.0) ? 1 : nd >= double(kDeepShadowMaxSteps) ? kDeepShadowMaxSteps : int(nd);
     double h = (s1 - s0) / double(n);

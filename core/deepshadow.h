@@ -6,6 +6,7 @@
 // Keep the three in step.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace lucent {
@@ -30,9 +31,14 @@ struct DeepShadowPoint {
 /// midpoint, a_i = alpha(s0 + (i + 0.5) h), and T_{i+1} = T_i (1 - a_i)^dt with
 /// dt = L / n (T unchanged where a_i <= 0). Returns the n + 1 points (s0, 1) and
 /// (s0 + (i + 1) h, T_{i+1}): each step's T belongs to the end of its segment.
+/// With `wholeStepExponent` m (rate = 2^m: DeepShadowMapper::wholeStepExponent) the steps are
+/// instead n = floor(L rate) whole ones of dt = 2^-m voxels, h = (s1 - s0) / (L rate) in
+/// depth, and, where L rate is not whole, one partial step of (L rate - n) dt voxels up to
+/// s1, its opacity taken at its midpoint: n + 1 or n + 2 points, the last at s1.
 std::vector<DeepShadowPoint> sampleTransmittance(double s0, double s1, double voxelsPerDepth,
                                                  double rate,
-                                                 const std::function<double(double)>& alpha);
+                                                 const std::function<double(double)>& alpha,
+                                                 std::optional<int> wholeStepExponent = std::nullopt);
 
 /// The control points of one texel and how they were found.
 struct DeepShadowCompression {

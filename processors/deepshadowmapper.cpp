@@ -16,6 +16,13 @@ namespace lucent {
 
 static_assert(DeepShadowMap::kUnused == kDeepShadowUnused);
 
+std::optional<int> DeepShadowMapper::wholeStepExponent(const glm::vec3& dims) const {
+    const std::optional<int> m = fixedStepExponent(samplingRate.get());
+    if (!m || !(double(glm::length(dims)) * samplingRate.get() < double(kDeepShadowMaxSteps)))
+        return std::nullopt;
+    return m;
+}
+
 DeepShadowMapper::DeepShadowMapper()
     : light("light", "Light", "Light source (link with the Raycaster)", Light{}),
       resolution("resolution", "Resolution", "Texels per side of the map", 256, 1, 4096),
@@ -79,8 +86,11 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     out->points->setFilter(GL_NEAREST, GL_NEAREST);
 
     const bool capture = captureSamples;
-    auto program = ctx.shaders->program(
-        {"", "", "deepshadowmapper.comp", {{"DSM_CAPTURE", capture ? "1" : "0"}}});
+    std::map<std::string, std::string> defines{{"DSM_CAPTURE", capture ? "1" : "0"}};
+    const std::optional<int> wholeSteps = wholeStepExponent(dims);
+    if (wholeSteps) defines["DSM_FIXED_STEP"] = std::to_string(*wholeSteps);
+    ctx.stats["fixedStep"] = wholeSteps ? 1.0 : 0.0;
+    auto program = ctx.shaders->program({"", "", "deepshadowmapper.comp", defines});
     setLightRayUniforms(*program, out->frame, textureToWorld);
     program->setUniform("volumeToTF", volumeTextureToTF(*vol));
     program->setUniform("volumeDims", dims);

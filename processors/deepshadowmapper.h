@@ -1,6 +1,7 @@
 #pragma once
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,12 @@ public:
     DeepShadowMapper();
     void process(ProcessContext& ctx) override;
     bool usesImageSize() const override { return false; }
+    /// m where the light rays through a volume of `dims` voxels take whole steps of 2^-m
+    /// voxels and one partial step (samplingRate exactly 2^m, fixedStepExponent, and the box
+    /// diagonal within kDeepShadowMaxSteps steps), else nothing: even steps. The rebuild then
+    /// takes m square roots per step instead of a pow (DSM_FIXED_STEP in
+    /// deepshadowmapper.comp; sampleTransmittance mirrors both divisions).
+    std::optional<int> wholeStepExponent(const glm::vec3& dims) const;
 
     Inport<Volume> volume{"volume", "the volume"};
     Inport<TransferFunction> tf{"tf", "transfer function"};

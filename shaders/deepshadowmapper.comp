@@ -4,10 +4,14 @@
 // (depth, T) with the greedy algorithm of Lokovic and Veach. The CPU mirror is
 // core/deepshadow.cpp (sampleTransmittance, compressTransmittance): keep the two in step.
 // DSM_CAPTURE 1 also writes every sample to capturedSamples, for the tests.
+// DSM_FIXED_STEP m (the rate is 2^m: DeepShadowMapper::wholeStepExponent): whole steps of 2^-m
+// voxels, whose transmittance is m square roots (or -m squarings) instead of a pow, and one
+// partial step at the end, as FIXED_STEP divides the Raycaster's rays; otherwise n equal steps.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "lib/sampling.glsl"
 #include "lib/lightrays.glsl"
+#include "lib/compositing.glsl"
 
 layout(binding = 0) uniform sampler3D volume;
 layout(binding = 1) uniform sampler1D transferFunction;
@@ -74,6 +78,55 @@ vec2 segmentEnd(vec2 origin, vec2 s, float lo, float hi) {
     return vec2(s.x, clamp(origin.y + slope * dd, b.x, b.y));
 }
 
+// The segment being fitted: from `origin`, the slopes [lo, hi] that pass every sample's band
+// since, and the last sample on it (open: it has one).
+vec2 origin = vec2(0.0, 1.0);
+float lo = -NO_SLOPE, hi = NO_SLOPE;
+vec2 lastSample = vec2(0.0, 1.0);
+bool open = false;
+
+// Takes sample s (depth, T) into the fit: it narrows the open segment's slopes, or, where no
+// line through the segment's samples reaches its band, ends the segment at the last sample
+// that did and starts the next one with s.
+void fitSample(vec2 s) {
+    if (overflowed) return;  // only the final T is still needed
+    float dd = s.x - origin.x;
+    if (!(dd > 0.0)) return;
+    vec2 b = band(s.y);
+    float l = max(lo, (b.x - origin.y) / dd);
+    float u = min(hi, (b.y - origin.y) / dd);
+    if (open && !(l <= u)) {
+        // s cannot join the segment: end it at the last sample that did.
+        origin = segmentEnd(origin, lastSample, lo, hi);
+        storePoint(origin, false);
+        if (overflowed) return;
+        lo = -NO_SLOPE;
+        hi = NO_SLOPE;
+        open = false;
+        dd = s.x - origin.x;
+        if (!(dd > 0.0)) return;
+        l = (b.x - origin.y) / dd;
+        u = (b.y - origin.y) / dd;
+    }
+    lo = l;
+    hi = u;
+    lastSample = s;
+    open = true;
+}
+
+#if DSM_CAPTURE
+int captureLimit = 0, captureBase = 0;
+uint captured = 0u;
+#endif
+// Takes sample s (depth, T): into the capture (DSM_CAPTURE), then into the fit.
+void takeSample(vec2 s) {
+#if DSM_CAPTURE
+    if (int(captured) < captureLimit) capturedSamples[captureBase + int(captured)] = s;
+    ++captured;
+#endif
+    fitSample(s);
+}
+
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
@@ -83,9 +136,8 @@ void main() {
     if (any(greaterThanEqual(texel, mapSize))) return;
     e = max(errorBound, 0.0);
 #if DSM_CAPTURE
-    int captureLimit = hoisted(captureStride);
-    int captureBase = (texel.y * mapSize.x + texel.x) * captureLimit;
-    uint captured = 0u;
+    captureLimit = hoisted(captureStride);
+    captureBase = (texel.y * mapSize.x + texel.x) * captureLimit;
 #endif
 
     vec3 o, d;
@@ -93,15 +145,21 @@ void main() {
     if (lightRayInVolume((vec2(texel) + 0.5) / vec2(mapSize), o, d, s0, s1)) {
         atomicAdd(texelsInVolume, 1u);
         float L = (s1 - s0) * length(d * volumeDims);  // voxel lengths
+#ifdef DSM_FIXED_STEP
+        // n whole steps of 1 / samplingRate voxels (exact: a power of two), h in depth, then
+        // the partial one of lastDt voxels up to s1 (the processor keeps n within MAX_STEPS).
+        float total = L * samplingRate;
+        int n = int(floor(total));
+        float h = (s1 - s0) / total;
+        float lastDt = (total - float(n)) / samplingRate;
+#else
         int n = int(clamp(ceil(L * samplingRate), 1.0, float(MAX_STEPS)));
         float h = (s1 - s0) / float(n);
         float dt = L / float(n);
+#endif
 
-        vec2 origin = vec2(s0, 1.0);
+        origin = vec2(s0, 1.0);
         storePoint(origin, false);
-        float lo = -NO_SLOPE, hi = NO_SLOPE;  // feasible slopes from the origin
-        vec2 lastSample = origin;             // the last sample on the open segment
-        bool open = false;                    // the segment from the origin has a sample
         vec2 s = origin;
 #if DSM_CAPTURE
         if (captureLimit > 0) capturedSamples[captureBase] = s;
@@ -111,36 +169,23 @@ void main() {
         for (int i = 0; i < n; ++i) {
             float a = classify(transferFunction,
                                sampleIntensity(volume, o + d * (s0 + (float(i) + 0.5) * h))).a;
+#ifdef DSM_FIXED_STEP
+            if (a > 0.0) T *= powerOfTwoRoot(max(1.0 - a, 0.0), DSM_FIXED_STEP);
+#else
             if (a > 0.0) T *= pow(max(1.0 - a, 0.0), dt);
-            s = vec2(s0 + float(i + 1) * h, T);
-#if DSM_CAPTURE
-            if (int(captured) < captureLimit) capturedSamples[captureBase + int(captured)] = s;
-            ++captured;
 #endif
-            if (overflowed) continue;  // only the final T is still needed
-            float dd = s.x - origin.x;
-            if (!(dd > 0.0)) continue;
-            vec2 b = band(s.y);
-            float l = max(lo, (b.x - origin.y) / dd);
-            float u = min(hi, (b.y - origin.y) / dd);
-            if (open && !(l <= u)) {
-                // s cannot join the segment: end it at the last sample that did.
-                origin = segmentEnd(origin, lastSample, lo, hi);
-                storePoint(origin, false);
-                if (overflowed) continue;
-                lo = -NO_SLOPE;
-                hi = NO_SLOPE;
-                open = false;
-                dd = s.x - origin.x;
-                if (!(dd > 0.0)) continue;
-                l = (b.x - origin.y) / dd;
-                u = (b.y - origin.y) / dd;
-            }
-            lo = l;
-            hi = u;
-            lastSample = s;
-            open = true;
+            s = vec2(s0 + float(i + 1) * h, T);
+            takeSample(s);
         }
+#ifdef DSM_FIXED_STEP
+        if (lastDt > 0.0) {  // the partial step, at its centre
+            float a = classify(transferFunction,
+                               sampleIntensity(volume, o + d * (0.5 * (s0 + float(n) * h + s1)))).a;
+            if (a > 0.0) T *= pow(max(1.0 - a, 0.0), lastDt);
+            s = vec2(s1, T);
+            takeSample(s);
+        }
+#endif
         if (!overflowed && open) storePoint(segmentEnd(origin, lastSample, lo, hi), true);
         if (overflowed) {
             // The layers ran out: the last one takes the ray's final sample, so the function

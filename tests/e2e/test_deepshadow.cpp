@@ -96,7 +96,8 @@ struct MapperRig {
 /// field and transfer function: the LightFrame ray, clipped to the box like
 /// lightRayInVolume, sampled like sampleTransmittance. Empty when the ray misses.
 Points referenceSamples(const DeepShadowMap& m, const ReferenceField& field,
-                        const TransferFunction& tf, int x, int y, double rate) {
+                        const TransferFunction& tf, int x, int y, double rate,
+                        std::optional<int> wholeSteps) {
     glm::dmat4 worldToTexture =
         glm::inverse(glm::dmat4(volumeTextureToWorld(field.volume())));
     glm::dvec3 ow, dw;
@@ -113,9 +114,10 @@ Points referenceSamples(const DeepShadowMap& m, const ReferenceField& field,
         s1 = std::min(s1, std::max(a, b));
     }
     if (!(s1 > s0)) return {};
-    return sampleTransmittance(s0, s1, glm::length(d * field.dims()), rate, [&](double s) {
-        return referenceClassify(tf, field.tfCoordinate(o + d * s)).a;
-    });
+    return sampleTransmittance(
+        s0, s1, glm::length(d * field.dims()), rate,
+        [&](double s) { return referenceClassify(tf, field.tfCoordinate(o + d * s)).a; },
+        wholeSteps);
 }
 
 /// What one map measured, texel by texel.
@@ -133,6 +135,7 @@ struct BoundCheck {
     double maxMirrorPointDifference = 0.0;  // GPU points against the mirror's
     int layoutErrors = 0;               // unused layers other than (kUnused, last T)
     int missedRays = 0, comparedTexels = 0;
+    bool fixedStep = false;             // the rays took whole steps (statistic fixedStep)
 };
 
 BoundCheck checkBound(MapperRig& r, double bound, int layers, int resolution = 24) {
@@ -149,6 +152,7 @@ BoundCheck checkBound(MapperRig& r, double bound, int layers, int resolution = 2
     std::vector<Points> gpu = r.layers();
 
     BoundCheck c;
+    c.fixedStep = run.stats.at("fixedStep") != 0.0;
     c.overflowTexels = m.overflowTexels;
     EXPECT_EQ(run.stats.at("overflowTexels"), double(m.overflowTexels));
     c.maxPointsUsed = int(run.stats.at("maxPointsUsed"));
@@ -184,7 +188,8 @@ BoundCheck checkBound(MapperRig& r, double bound, int layers, int resolution = 2
             double& worst = flagged ? c.maxErrorOverflowed : c.maxError;
             worst = std::max(worst, maxDeepShadowError(stored, samples));
 
-            Points ref = referenceSamples(m, field, tf, x, y, r.dsm->samplingRate.get());
+            Points ref = referenceSamples(m, field, tf, x, y, r.dsm->samplingRate.get(),
+                                          r.dsm->wholeStepExponent(glm::vec3(field.dims())));
             if (ref.size() != samples.size()) continue;  // a grazing ray, or n off by one
             ++c.comparedTexels;
             for (std::size_t j = 0; j < ref.size(); ++j) {
@@ -213,17 +218,24 @@ BoundCheck checkBound(MapperRig& r, double bound, int layers, int resolution = 2
 
 }  // namespace
 
-// Measured at 24x24 on the 32^3 Cornell box (318 of the 576 texels cross it): where the layers
-// sufficed the error is at most the bound + 7e-9; the texels that overflow (bounds 0.01,
-// 1e-3, 1e-4, 5e-5) are 225, 235, 235, 235 with 4 layers, 27, 152, 176, 176 with 8 and none
-// with 16 or 64 (at most 9, 14, 16, 16 points used), the CPU mirror agreeing on every texel.
-// The GPU's samples are up to 0.0104 from the double recomputation (float trilinear weights
-// at the box's sharp walls, the 1024-entry TF table), hence the looser reference check.
+// Measured at 24x24 on the 32^3 Cornell box (318 of the 576 texels cross it), rate 1 (whole
+// steps): where the layers sufficed the error is at most the bound + 1.1e-8; the texels that
+// overflow (bounds 0.01, 1e-3, 1e-4, 5e-5) are 231, 249, 251, 251 with 4 layers, 21, 168,
+// 174, 174 with 8 and none with 16 or 64 (at most 9, 13, 15, 15 points used), the CPU mirror
+// agreeing on every texel. At rate 1.5 (even steps) 100 and 209 overflow with 8 layers, 0 and
+// 1 with 16. The GPU's samples are up to 0.009 (rate 1.5: 0.011) from the double
+// recomputation (float trilinear weights at the box's sharp walls, the 1024-entry TF table),
+// hence the looser reference check.
 TEST(DeepShadowMapperTest, HonoursItsErrorBoundWhereverTheLayersSuffice) {
     MapperRig r(cornell());
+    // At rate 1 (the default) the rays take whole steps of one voxel; at 1.5 even steps.
+    for (float rate : {1.0f, 1.5f})
     for (int layers : {4, 8, 16, 64})
         for (double bound : {0.01, 0.001, 0.0001, 0.00005}) {
+            if (rate != 1.0f && (layers == 4 || layers == 64 || bound < 0.001)) continue;
+            r.dsm->samplingRate.set(rate);
             BoundCheck c = checkBound(r, bound, layers);
+            EXPECT_EQ(c.fixedStep, rate == 1.0f) << rate;
             EXPECT_EQ(c.layoutErrors, 0);
             EXPECT_LE(c.maxError, bound + kFloatTolerance) << bound << ", " << layers;
             EXPECT_EQ(c.flaggedTexels, c.overflowTexels);

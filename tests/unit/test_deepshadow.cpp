@@ -56,6 +56,36 @@ TEST(DeepShadowSampling, ConstantOpacityGivesAGeometricSequence) {
     EXPECT_DOUBLE_EQ(mid[2].T, 0.5);
 }
 
+// Whole steps (DSM_FIXED_STEP): 10.5 voxels at rate 1 are ten steps of one voxel and a
+// partial one of half a voxel up to the exit, its opacity taken at its own midpoint; at rate 2
+// the same ray is 21 whole steps, and at rate 1/2 five of two voxels and one of half a voxel.
+TEST(DeepShadowSampling, WholeStepsEndInOnePartialStep) {
+    Points s = sampleTransmittance(2.0, 12.5, 1.0, 1.0, [](double) { return 0.2; }, 0);
+    ASSERT_EQ(s.size(), 12u);
+    for (int i = 0; i <= 10; ++i) {
+        EXPECT_DOUBLE_EQ(s[i].depth, 2.0 + i);
+        EXPECT_NEAR(s[i].T, std::pow(0.8, i), 1e-15);
+    }
+    EXPECT_DOUBLE_EQ(s[11].depth, 12.5);
+    EXPECT_NEAR(s[11].T, std::pow(0.8, 10.5), 1e-15);
+    Points fine = sampleTransmittance(2.0, 12.5, 1.0, 2.0, [](double) { return 0.2; }, 1);
+    ASSERT_EQ(fine.size(), 22u);
+    EXPECT_DOUBLE_EQ(fine[21].depth, 12.5);
+    EXPECT_NEAR(fine[21].T, std::pow(0.8, 10.5), 1e-14);
+    Points coarse = sampleTransmittance(2.0, 12.5, 1.0, 0.5, [](double) { return 0.2; }, -1);
+    ASSERT_EQ(coarse.size(), 7u);
+    EXPECT_DOUBLE_EQ(coarse[5].depth, 12.0);
+    EXPECT_NEAR(coarse[6].T, std::pow(0.8, 10.5), 1e-14);
+    // Opacity only in the last half voxel: the partial step samples it at depth 12.25.
+    Points mid = sampleTransmittance(2.0, 12.5, 1.0, 1.0,
+                                     [](double d) { return d > 12.2 && d < 12.3 ? 0.5 : 0.0; }, 0);
+    ASSERT_EQ(mid.size(), 12u);
+    EXPECT_DOUBLE_EQ(mid[10].T, 1.0);
+    EXPECT_NEAR(mid[11].T, std::sqrt(0.5), 1e-15);
+    // A ray of no length has only its entry.
+    EXPECT_EQ(sampleTransmittance(2.0, 2.0, 1.0, 1.0, [](double) { return 0.2; }, 0).size(), 1u);
+}
+
 TEST(DeepShadowCompression, ALinearFunctionNeedsTwoPoints) {
     // Depths and values exact in binary, so even bound 0 sees the samples on one line.
     Points s;
