@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 #include "core/scene.h"
+#include "tests/common/scopedenv.h"
 #include "tests/e2e/testscene.h"
 
 using namespace lucent;
@@ -161,6 +165,69 @@ TEST(RaycasterTest, PixelsBeyondTheBoxKeepTheBackgroundAcrossFrames) {
         EXPECT_EQ(got->first.pixels, want.first.pixels) << camera << ", background " << background;
         EXPECT_EQ(got->second, want.second) << camera << ", background " << background;
     }
+}
+
+// A frame that fails after the Raycaster resized its target and before its pass (here its
+// shader does not compile) leaves new textures whose contents nobody wrote: the next frame
+// must clear them whole, not only the bands between the old and the new rectangle. Its
+// image and depth equal a fresh render's to the bit. The shaders come from a copy of the
+// tree, first on LUCENT_SHADER_PATH, whose raycaster.frag is broken for the one frame.
+TEST(RaycasterTest, AFrameThatFailsAfterAResizeLeavesNothingUncleared) {
+    namespace fs = std::filesystem;
+    const fs::path tree = fs::temp_directory_path() /
+                          ("lucent-resize-" + std::to_string(::getpid()));
+    fs::remove_all(tree);
+    fs::copy(fs::path(LUCENT_SOURCE_DIR) / "shaders", tree, fs::copy_options::recursive);
+    const fs::path frag = tree / "raycaster.frag";
+    std::string good;
+    {
+        std::ifstream in(frag);
+        good.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const auto writeFrag = [&](const std::string& text) { std::ofstream(frag) << text; };
+    const char* corner = "eye=0 0 12;center=2.5 2 0;up=0 1 0;fovy=30";
+    const auto sphere = [] {
+        auto src = std::make_unique<VolumeSource>();
+        src->generator.set("sphere");
+        src->size.set(24);
+        return src;
+    };
+    const auto setUp = [&](Scene& s) {
+        s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.5; 1 1 1 1 0.9");
+        s.eep->camera.fromString(corner);
+        s.rc->background.fromString("0.1 0.2 0.3 1");
+    };
+    Image image;
+    std::vector<float> depth;
+    {
+        std::unique_ptr<Scene> made;
+        {
+            ScopedEnv path("LUCENT_SHADER_PATH", tree.c_str());
+            made = std::make_unique<Scene>(sphere());
+        }
+        Scene& s = *made;
+        setUp(s);
+        s.net->setImageSize({64, 48});
+        s.run();
+        writeFrag(good + "\nthis does not compile\n");
+        s.shaders.clear();
+        s.net->setImageSize({80, 60});
+        EvaluationReport failed = s.ev->evaluate();
+        EXPECT_FALSE(failed.ok()) << "the broken shader compiled";
+        writeFrag(good);
+        s.shaders.clear();
+        s.rc->invalidate(InvalidationLevel::InvalidResult);
+        s.run();
+        image = s.grab->image;
+        depth = s.rc->image.data()->depth().readFloats(1);
+    }
+    fs::remove_all(tree);
+    Scene fresh(sphere());
+    setUp(fresh);
+    fresh.net->setImageSize({80, 60});
+    fresh.run();
+    EXPECT_EQ(image.pixels, fresh.grab->image.pixels);
+    EXPECT_EQ(depth, fresh.rc->image.data()->depth().readFloats(1));
 }
 
 // From the centre of the volume, a ray straight ahead crosses half of it.
