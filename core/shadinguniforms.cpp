@@ -94,6 +94,12 @@ std::optional<int> fixedStepExponent(float rate) {
     return m;
 }
 
+std::optional<int> fixedStepExponent(float rate, const glm::vec3& dims, float maxSteps) {
+    const std::optional<int> m = fixedStepExponent(rate);
+    if (!m || !(glm::length(dims) * rate < maxSteps)) return std::nullopt;
+    return m;
+}
+
 void setShadingUniforms(Program& program, const Light& l, const ShadingMaterial& material,
                         const Camera& cam) {
     program.setUniform("lightType", l.type == Light::Type::Point ? 0 : 1);

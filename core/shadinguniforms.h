@@ -68,6 +68,10 @@ void setDistantShadingUniforms(Program& program, const Light& light, const Camer
 /// (FIXED_STEP in raycaster.frag, SHADOW_FIXED_STEP in lib/shadowrays.glsl), so that a whole
 /// step's opacity correction is m square roots instead of a pow.
 std::optional<int> fixedStepExponent(float rate);
+/// fixedStepExponent(rate) where every ray through a volume of `dims` voxels (at most its
+/// diagonal long) takes fewer than `maxSteps` whole steps at that rate, else nothing: a
+/// shader's sample limit would otherwise stretch the steps (never for a real volume).
+std::optional<int> fixedStepExponent(float rate, const glm::vec3& dims, float maxSteps);
 
 struct ShadowRaySettings {
     float rate = 1.0f;       // samples per voxel length

@@ -17,10 +17,7 @@ namespace lucent {
 static_assert(DeepShadowMap::kUnused == kDeepShadowUnused);
 
 std::optional<int> DeepShadowMapper::wholeStepExponent(const glm::vec3& dims) const {
-    const std::optional<int> m = fixedStepExponent(samplingRate.get());
-    if (!m || !(double(glm::length(dims)) * samplingRate.get() < double(kDeepShadowMaxSteps)))
-        return std::nullopt;
-    return m;
+    return fixedStepExponent(samplingRate.get(), dims, float(kDeepShadowMaxSteps));
 }
 
 DeepShadowMapper::DeepShadowMapper()

@@ -163,14 +163,12 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     // at the end, so that a whole step's opacity correction is m square roots instead of a
     // pow (raycaster.frag FIXED_STEP; 9 % of an unshaded frame). Only where no ray can reach
     // the shader's sample limit, which would stretch the steps (never for a real volume).
-    const float diagonal = glm::length(glm::vec3(in.volume->dims()));
-    if (auto m = fixedStepExponent(samplingRate.get());
-        m && diagonal * samplingRate.get() < float(1 << 19))
+    const glm::vec3 dims(in.volume->dims());
+    if (auto m = fixedStepExponent(samplingRate.get(), dims, float(1 << 19)))  // MAX_SAMPLES 2^20
         defines["FIXED_STEP"] = std::to_string(*m);
-    // The same for the shadow rays (lib/shadowrays.glsl, SHADOW_FIXED_STEP).
-    if (auto m = fixedStepExponent(shadowSamplingRate.get());
-        m && (shadows.get() == "opaqueRays" || shadows.get() == "alphaRays") && defines.count("SHADING") &&
-        diagonal * shadowSamplingRate.get() < float(1 << 15))
+    // The same for the shadow rays (lib/shadowrays.glsl, SHADOW_FIXED_STEP; MAX_SHADOW_SAMPLES 2^16).
+    if (auto m = fixedStepExponent(shadowSamplingRate.get(), dims, float(1 << 15));
+        m && (shadows.get() == "opaqueRays" || shadows.get() == "alphaRays") && defines.count("SHADING"))
         defines["SHADOW_FIXED_STEP"] = std::to_string(*m);
     return defines;
 }

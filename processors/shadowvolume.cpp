@@ -62,8 +62,7 @@ void ShadowVolumeProcessor::process(ProcessContext& ctx) {
         if (occupancy_.skipEndsOnly(emptySpaceMode.get())) defines["SKIP_ENDS"] = "1";
     }
     // A power-of-two rate: whole steps along the cells' shadow rays (lib/shadowrays.glsl).
-    if (auto m = fixedStepExponent(samplingRate.get());
-        m && glm::length(glm::vec3(vol->dims())) * samplingRate.get() < float(1 << 15))
+    if (auto m = fixedStepExponent(samplingRate.get(), glm::vec3(vol->dims()), float(1 << 15)))
         defines["SHADOW_FIXED_STEP"] = std::to_string(*m);
     auto program = ctx.shaders->program({"", "", "shadowvolume.comp", defines});
     if (emptySpaceSkipping.get()) occupancy_.bind(*program);

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "core/scene.h"
+#include "core/shadinguniforms.h"
 #include "tests/common/scopedenv.h"
 #include "tests/e2e/testscene.h"
 
@@ -21,6 +22,21 @@ using namespace lucent::test;
 // 2^-m voxels and one partial step at the ray's end (FIXED_STEP): along the diagonal no rate
 // ends on a whole step, and without the partial step A would miss (1 - a)^(remainder), up
 // to 1e-2 here. Other rates (3, 7, 2.0000002) divide the ray evenly, into as many samples.
+// Which rates take whole steps (FIXED_STEP, SHADOW_FIXED_STEP, DSM_FIXED_STEP): exactly 2^m
+// with |m| <= 6, and with a volume, only where its diagonal stays under the shader's limit.
+TEST(RaycasterTest, WholeStepsAtPowersOfTwoWithinTheSampleLimit) {
+    EXPECT_EQ(fixedStepExponent(2.0f), 1);
+    EXPECT_EQ(fixedStepExponent(1.0f), 0);
+    EXPECT_EQ(fixedStepExponent(0.25f), -2);
+    EXPECT_EQ(fixedStepExponent(64.0f), 6);
+    for (float rate : {3.0f, 2.0000002f, 128.0f, 1.0f / 128.0f, 0.0f, -2.0f, NAN, INFINITY})
+        EXPECT_FALSE(fixedStepExponent(rate).has_value()) << rate;
+    const glm::vec3 head(181, 217, 181);  // diagonal 336 voxels
+    EXPECT_EQ(fixedStepExponent(2.0f, head, 1024.0f), 1);
+    EXPECT_FALSE(fixedStepExponent(4.0f, head, 1024.0f).has_value());  // 1345 steps
+    EXPECT_FALSE(fixedStepExponent(3.0f, head, 1e9f).has_value());
+}
+
 TEST(RaycasterTest, ConstantMediumFollowsBeerLambert) {
     Scene s(constantVolume(16, 128));
     s.net->setImageSize({33, 33});
