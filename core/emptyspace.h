@@ -67,9 +67,10 @@ std::vector<std::uint8_t> subBrickMasks(const std::vector<std::uint8_t>& subOccu
 double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
 
 /// emptySpaceMode auto skips at the rays' ends only up to this interiorEmptyFraction: beyond
-/// it the samples in the empty bricks inside cost more than the test at every sample
-/// (docs/performance.md).
-inline constexpr double kEndsOnlyInteriorEmpty = 0.05;
+/// it the samples in the empty bricks inside cost more than the test at every sample. On
+/// the MRI with ever more of its inside made transparent the Phong frames crossed over at
+/// 0.22 (ends 2.5 % faster at 0.18, bricks 7 % faster at 0.27; docs/performance.md).
+inline constexpr double kEndsOnlyInteriorEmpty = 0.2;
 
 /// What a processor that skips empty space keeps (lib/emptyspace.glsl, define SKIP_EMPTY):
 /// the ranges of its volume's bricks and of their sub-bricks of half the edge (made once per

@@ -158,6 +158,27 @@ TEST(EmptySpaceSkipping, AutoSkipsEveryBrickWhereTheInsideIsEmpty) {
     EXPECT_FALSE(skippedEndsOnly(s));
 }
 
+// A hollow sphere (its band of values opaque, the core inside transparent) whose empty core
+// is 12.5 % of the bricks between the rows' first and last occupied ones: under
+// kEndsOnlyInteriorEmpty (0.2, where the MRI's frames crossed over: performance.md), so auto
+// skips at the ends only and samples the core, with the same pixels.
+TEST(EmptySpaceSkipping, AutoSkipsAtTheEndsOnlyWhereLittleIsEmptyInside) {
+    Scene s(shape("sphere", 64));
+    s.net->setImageSize({48, 48});
+    s.tf->keys.fromString("0 0 0 0 0; 0.1 0 0 0 0; 0.15 1 0.8 0.6 0.5; 0.5 1 0.8 0.6 0.5; 0.55 0 0 0 0; 1 0 0 0 0");
+    s.eep->camera.fromString("eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35");
+    auto [off, bricks] = compareSkipping(s, "bricks");
+    auto [off1, ends] = compareSkipping(s, "ends");
+    EXPECT_GT(ends, bricks);  // the core's samples
+    EXPECT_LT(ends, off);
+    s.rc->emptySpaceMode.set("auto");
+    EXPECT_TRUE(skippedEndsOnly(s));
+    s.rc->invalidate(InvalidationLevel::InvalidResult);
+    const double inside = s.run().find("raycaster")->stats.at("interiorEmpty");
+    EXPECT_GT(inside, 0.1);
+    EXPECT_LT(inside, kEndsOnlyInteriorEmpty);
+}
+
 // The ray tracer's iso hit may lie where the transfer function is transparent: bricks that
 // reach the iso value are kept, and the image does not change.
 TEST(EmptySpaceSkipping, KeepsTheRayTracersIsoSurface) {
