@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <tuple>
 
 #include "core/emptyspace.h"
 #include "core/error.h"
@@ -51,6 +52,22 @@ bool skippedEndsOnly(Scene& s) {
     s.rc->invalidate(InvalidationLevel::InvalidResult);
     EvaluationReport r = s.run();
     return r.find("raycaster")->stats.at("skipEndsOnly") != 0.0;
+}
+
+/// Samples with skipping off, at every brick and at the ends only (each with the same
+/// pixels), and whether auto then skips at the ends only.
+struct ModeSamples {
+    double off, bricks, ends;
+    bool autoEndsOnly;
+};
+ModeSamples compareModes(Scene& s) {
+    ModeSamples m{};
+    std::tie(m.off, m.bricks) = compareSkipping(s, "bricks");
+    m.ends = compareSkipping(s, "ends").second;
+    std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", m.off, m.bricks, m.ends);
+    s.rc->emptySpaceMode.set("auto");
+    m.autoEndsOnly = skippedEndsOnly(s);
+    return m;
 }
 
 }  // namespace
@@ -149,13 +166,10 @@ TEST(EmptySpaceSkipping, AutoSkipsEveryBrickWhereTheInsideIsEmpty) {
     s.tf->keys.fromString("0 0 0 0 0; 0.2 0 0 0 0; 0.25 1 0.2 0.2 0.6; 1 0.9 0.9 0.9 0.8");
     // Through the right wall: the air inside lies between it and the sphere or left wall.
     s.eep->camera.fromString("eye=2.2 0.1 0.6;center=0 0 0;up=0 1 0;fovy=35");
-    auto [off, bricks] = compareSkipping(s, "bricks");
-    auto [off1, ends] = compareSkipping(s, "ends");
-    std::printf("  samples %.0f -> %.0f (every brick), %.0f (ends)\n", off, bricks, ends);
-    EXPECT_GT(ends, 1.5 * bricks);
-    EXPECT_EQ(ends, off);  // these rays enter and leave through walls: nothing at the ends
-    s.rc->emptySpaceMode.set("auto");
-    EXPECT_FALSE(skippedEndsOnly(s));
+    const ModeSamples m = compareModes(s);
+    EXPECT_GT(m.ends, 1.5 * m.bricks);
+    EXPECT_EQ(m.ends, m.off);  // these rays enter and leave through walls: nothing at the ends
+    EXPECT_FALSE(m.autoEndsOnly);
 }
 
 // A hollow sphere (its band of values opaque, the core inside transparent) whose empty core
@@ -167,12 +181,10 @@ TEST(EmptySpaceSkipping, AutoSkipsAtTheEndsOnlyWhereLittleIsEmptyInside) {
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.1 0 0 0 0; 0.15 1 0.8 0.6 0.5; 0.5 1 0.8 0.6 0.5; 0.55 0 0 0 0; 1 0 0 0 0");
     s.eep->camera.fromString("eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35");
-    auto [off, bricks] = compareSkipping(s, "bricks");
-    auto [off1, ends] = compareSkipping(s, "ends");
-    EXPECT_GT(ends, bricks);  // the core's samples
-    EXPECT_LT(ends, off);
-    s.rc->emptySpaceMode.set("auto");
-    EXPECT_TRUE(skippedEndsOnly(s));
+    const ModeSamples m = compareModes(s);
+    EXPECT_GT(m.ends, m.bricks);  // the core's samples
+    EXPECT_LT(m.ends, m.off);
+    EXPECT_TRUE(m.autoEndsOnly);
     s.rc->invalidate(InvalidationLevel::InvalidResult);
     const double inside = s.run().find("raycaster")->stats.at("interiorEmpty");
     EXPECT_GT(inside, 0.1);
