@@ -101,7 +101,8 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     counters_->setData(sizeof zero, zero, GL_DYNAMIC_READ);
     counters_->bindBase(0);
 
-    // A ray crosses at most the box diagonal, length(dims) voxel lengths: n + 1 samples.
+    // A ray crosses at most the box diagonal, length(dims) voxel lengths: n + 1 samples with
+    // even steps, at most floor(L rate) + 2 with whole ones (the partial step's).
     const std::size_t texels = std::size_t(res) * std::size_t(res);
     int stride = 0;
     std::unique_ptr<Buffer> samples, counts;

@@ -1,6 +1,7 @@
-// Where a ray o + s d meets an axis-aligned box [lo, hi] (texture space): the one slab test
-// every ray in Lucent's shaders uses (primary and secondary rays, shadow rays, light-map
-// rays, brick jumps of empty-space skipping).
+// Where a ray o + s d meets an axis-aligned box [lo, hi] (texture space): the slab test every
+// ray in Lucent's shaders uses (primary and secondary rays, shadow rays, light-map rays), and
+// below it the same test on a ray prepared once, for the many brick jumps of empty-space
+// skipping.
 #pragma once
 
 // The largest s at which o + s d is still inside the box, for o inside it; 1e30 when d = 0

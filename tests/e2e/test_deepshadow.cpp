@@ -190,7 +190,10 @@ BoundCheck checkBound(MapperRig& r, double bound, int layers, int resolution = 2
 
             Points ref = referenceSamples(m, field, tf, x, y, r.dsm->samplingRate.get(),
                                           r.dsm->wholeStepExponent(glm::vec3(field.dims())));
-            if (ref.size() != samples.size()) continue;  // a grazing ray, or n off by one
+            // A grazing ray, or n off by one: also where L rate lies within float rounding of
+            // a whole number, which gives the GPU a partial step of almost no length that the
+            // double recomputation may not take (or the other way round).
+            if (ref.size() != samples.size()) continue;
             ++c.comparedTexels;
             for (std::size_t j = 0; j < ref.size(); ++j) {
                 c.maxDepthDifference =

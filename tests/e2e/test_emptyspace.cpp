@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <tuple>
 
 #include "core/emptyspace.h"
@@ -351,6 +352,61 @@ TEST(EmptySpaceSkipping, PointsOnTheFarFaceBelongToTheLastVoxel) {
     for (std::size_t k = 0; k < queries.size(); ++k)
         EXPECT_EQ(got[k], queries[k].empty) << "point " << k << " (" << queries[k].p.x << ", "
                                             << queries[k].p.y << ", " << queries[k].p.z << ")";
+    EXPECT_EQ(gl->checkErrors(), "");
+    shaders.clear();
+}
+
+// The brick jumps' slab test on a ray prepared once (BoxRay: 1/d per axis) gives the general
+// test's exit and entry but for rounding, whatever the signs of d, and an axis along which
+// the ray does not move (0, -0, NaN) limits neither. A short jump would only cost iterations,
+// which no image or sample count shows: this compares the parameters themselves.
+TEST(EmptySpaceSkipping, BoxRayJumpsAsTheGeneralSlabTest) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
+                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    struct Case {
+        glm::vec4 o, d, lo, hi;
+    };
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const glm::vec4 lo(0.4f, 0.4f, 0.4f, 0), hi(0.6f, 0.6f, 0.6f, 0);
+    const std::vector<Case> cases{
+        {{0.1f, 0.2f, 0.3f, 0}, {1.0f, 0.5f, 0.25f, 0}, lo, hi},      // exit 0.5, entry 0.4
+        {{0.9f, 0.8f, 0.7f, 0}, {-1.0f, -0.5f, -0.25f, 0}, lo, hi},   // the mirror image
+        {{0.1f, 0.5f, 0.5f, 0}, {1.0f, 0.0f, 0.0f, 0}, lo, hi},       // along x only
+        {{0.9f, 0.5f, 0.5f, 0}, {-1.0f, -0.0f, 0.0f, 0}, lo, hi},     // -0
+        {{0.1f, 0.5f, 0.5f, 0}, {1.0f, nan, 0.0f, 0}, lo, hi},        // NaN
+        {{0.5f, 0.5f, 0.5f, 0}, {0.0f, 0.0f, 0.0f, 0}, lo, hi},       // not moving: +-1e30
+        {{0.45f, 0.5f, 0.55f, 0}, {0.3f, -0.7f, 0.2f, 0}, lo, hi},    // from inside
+        {{0.4f, 0.5f, 0.5f, 0}, {0.0f, 1e-3f, 0.0f, 0}, lo, hi},      // on a face, grazing
+    };
+    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
+    in.setData(cases.size() * sizeof(Case), cases.data());
+    out.setData(cases.size() * sizeof(glm::vec4), nullptr);
+    ProgramSpec spec;
+    spec.compute = "boxray.comp";
+    auto program = shaders.program(spec);
+    program->use();
+    program->setUniform("count", int(cases.size()));
+    in.bindBase(1);
+    out.bindBase(2);
+    program->dispatch(1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<glm::vec4> got(cases.size());
+    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(glm::vec4)), got.data());
+    const auto close = [](float a, float b) {
+        return a == b || std::abs(a - b) <= 1e-6f * std::max(std::abs(a), std::abs(b));
+    };
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        EXPECT_TRUE(close(got[k].z, got[k].x)) << "case " << k << ": exit " << got[k].z << " against " << got[k].x;
+        EXPECT_TRUE(close(got[k].w, got[k].y)) << "case " << k << ": entry " << got[k].w << " against " << got[k].y;
+    }
+    EXPECT_NEAR(got[0].x, 0.5f, 1e-6f);
+    EXPECT_NEAR(got[0].y, 0.4f, 1e-6f);
+    EXPECT_NEAR(got[1].z, 0.5f, 1e-6f);
+    EXPECT_NEAR(got[2].z, 0.5f, 1e-6f);
+    EXPECT_NEAR(got[4].w, 0.3f, 1e-6f);
+    EXPECT_EQ(got[5].z, 1e30f);
+    EXPECT_EQ(got[5].w, -1e30f);
     EXPECT_EQ(gl->checkErrors(), "");
     shaders.clear();
 }

@@ -16,12 +16,6 @@ using namespace lucent;
 using namespace lucent::test;
 
 
-// A constant medium of opacity a per voxel length: after L voxels A = 1 - (1 - a)^L
-// (Beer-Lambert), whatever the sampling rate, thanks to opacity correction: head on (16
-// voxels) and along a face's diagonal (16 sqrt 2 voxels). A rate of 2^m takes whole steps of
-// 2^-m voxels and one partial step at the ray's end (FIXED_STEP): along the diagonal no rate
-// ends on a whole step, and without the partial step A would miss (1 - a)^(remainder), up
-// to 1e-2 here. Other rates (3, 7, 2.0000002) divide the ray evenly, into as many samples.
 // Which rates take whole steps (FIXED_STEP, SHADOW_FIXED_STEP, DSM_FIXED_STEP): exactly 2^m
 // with |m| <= 6, and with a volume, only where its diagonal stays under the shader's limit.
 TEST(RaycasterTest, WholeStepsAtPowersOfTwoWithinTheSampleLimit) {
@@ -37,6 +31,12 @@ TEST(RaycasterTest, WholeStepsAtPowersOfTwoWithinTheSampleLimit) {
     EXPECT_FALSE(fixedStepExponent(3.0f, head, 1e9f).has_value());
 }
 
+// A constant medium of opacity a per voxel length: after L voxels A = 1 - (1 - a)^L
+// (Beer-Lambert), whatever the sampling rate, thanks to opacity correction: head on (16
+// voxels) and along a face's diagonal (16 sqrt 2 voxels). A rate of 2^m takes whole steps of
+// 2^-m voxels and one partial step at the ray's end (FIXED_STEP): along the diagonal no rate
+// ends on a whole step, and without the partial step A would miss (1 - a)^(remainder), up
+// to 1e-2 here. Other rates (3, 7, 2.0000002) divide the ray evenly, into as many samples.
 TEST(RaycasterTest, ConstantMediumFollowsBeerLambert) {
     Scene s(constantVolume(16, 128));
     s.net->setImageSize({33, 33});
@@ -193,6 +193,13 @@ TEST(RaycasterTest, AFrameThatFailsAfterAResizeLeavesNothingUncleared) {
     const fs::path tree = fs::temp_directory_path() /
                           ("lucent-resize-" + std::to_string(::getpid()));
     fs::remove_all(tree);
+    struct RemoveTree {  // also where the test throws
+        fs::path path;
+        ~RemoveTree() {
+            std::error_code ignored;
+            fs::remove_all(path, ignored);
+        }
+    } removeTree{tree};
     fs::copy(fs::path(LUCENT_SOURCE_DIR) / "shaders", tree, fs::copy_options::recursive);
     const fs::path frag = tree / "raycaster.frag";
     std::string good;
@@ -237,7 +244,6 @@ TEST(RaycasterTest, AFrameThatFailsAfterAResizeLeavesNothingUncleared) {
         image = s.grab->image;
         depth = s.rc->image.data()->depth().readFloats(1);
     }
-    fs::remove_all(tree);
     Scene fresh(sphere());
     setUp(fresh);
     fresh.net->setImageSize({80, 60});

@@ -82,6 +82,11 @@ TEST(DeepShadowSampling, WholeStepsEndInOnePartialStep) {
     ASSERT_EQ(mid.size(), 12u);
     EXPECT_DOUBLE_EQ(mid[10].T, 1.0);
     EXPECT_NEAR(mid[11].T, std::sqrt(0.5), 1e-15);
+    // Shorter than a step: only the partial one, of 0.4 voxels.
+    Points brief = sampleTransmittance(2.0, 2.4, 1.0, 1.0, [](double) { return 0.2; }, 0);
+    ASSERT_EQ(brief.size(), 2u);
+    EXPECT_DOUBLE_EQ(brief[1].depth, 2.4);
+    EXPECT_NEAR(brief[1].T, std::pow(0.8, 0.4), 1e-15);
     // A ray of no length has only its entry.
     EXPECT_EQ(sampleTransmittance(2.0, 2.0, 1.0, 1.0, [](double) { return 0.2; }, 0).size(), 1u);
 }
