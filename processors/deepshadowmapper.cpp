@@ -31,7 +31,11 @@ DeepShadowMapper::DeepShadowMapper()
                    "Samples per voxel length along the light's rays", 1.0f, 0.01f, 64.0f),
       filter("filter", "Lookup filter", "The Raycaster's lookup: bilinear or nearest texel",
              {{"bilinear", "Bilinear (four texels)"}, {"nearest", "Nearest texel"}},
-             "bilinear") {
+             "bilinear"),
+      emptySpaceSkipping("emptySpaceSkipping", "Empty-space skipping",
+                         "Jump over the bricks before the first occupied one, where the "
+                         "transfer function is transparent (the map does not change)",
+                         true) {
     addPort(volume);
     addPort(tf);
     addPort(deepShadowMap);
@@ -41,6 +45,7 @@ DeepShadowMapper::DeepShadowMapper()
     addProperty(errorBound);
     addProperty(samplingRate);
     addProperty(filter);
+    addProperty(emptySpaceSkipping);
     // How finely the map approximates the exact alpha shadows, not what they are.
     for (Property* p :
          std::initializer_list<Property*>{&resolution, &layers, &errorBound, &samplingRate, &filter})
@@ -59,7 +64,8 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     // Only the lookup filter changed: the computed map stays valid.
     const std::string key = lightToString(light.get()) + "|" + std::to_string(res) + "|" +
                             std::to_string(nLayers) + "|" + formatFloat(errorBound.get()) + "|" +
-                            formatFloat(samplingRate.get());
+                            formatFloat(samplingRate.get()) +
+                            (emptySpaceSkipping.get() ? "|skip" : "");
     if (computed_ && !captureSamples && !volume.hasChanged() && !tf.hasChanged() &&
         key == computedFor_) {
         auto same = std::make_shared<DeepShadowMap>(*computed_);
@@ -84,10 +90,17 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
 
     const bool capture = captureSamples;
     std::map<std::string, std::string> defines{{"DSM_CAPTURE", capture ? "1" : "0"}};
+    // The capture keeps every sample for the tests: no skipping then.
+    const bool skip = emptySpaceSkipping.get() && !capture;
+    if (skip) {
+        defines["SKIP_EMPTY"] = "1";
+        occupancy_.update(vol, *tfData);
+    }
     const std::optional<int> wholeSteps = wholeStepExponent(dims);
     if (wholeSteps) defines["DSM_FIXED_STEP"] = std::to_string(*wholeSteps);
     ctx.stats["fixedStep"] = wholeSteps ? 1.0 : 0.0;
     auto program = ctx.shaders->program({"", "", "deepshadowmapper.comp", defines});
+    if (skip) occupancy_.bind(*program);
     setLightRayUniforms(*program, out->frame, textureToWorld);
     program->setUniform("volumeToTF", volumeTextureToTF(*vol));
     program->setUniform("volumeDims", dims);
@@ -97,7 +110,7 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     program->setUniform("samplingRate", samplingRate.get());
 
     if (!counters_) counters_ = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
-    const std::uint32_t zero[3] = {0, 0, 0};
+    const std::uint32_t zero[5] = {0, 0, 0, 0, 0};
     counters_->setData(sizeof zero, zero, GL_DYNAMIC_READ);
     counters_->bindBase(0);
 
@@ -127,12 +140,13 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
                     GL_BUFFER_UPDATE_BARRIER_BIT);
     glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32F);
 
-    std::uint32_t words[3] = {0, 0, 0};
+    std::uint32_t words[5] = {0, 0, 0, 0, 0};
     glGetNamedBufferSubData(counters_->id(), 0, sizeof words, words);
     out->overflowTexels = std::int64_t(words[0]);
     ctx.stats["overflowTexels"] = double(words[0]);
     ctx.stats["maxPointsUsed"] = double(words[1]);
     ctx.stats["texelsInVolume"] = double(words[2]);
+    ctx.stats["samples"] = double((std::uint64_t(words[4]) << 32) | words[3]);
     computedStats_ = ctx.stats;
     ctx.stats["computed"] = 1.0;
     computedFor_ = key;

@@ -7,6 +7,7 @@
 
 #include "core/datatypes.h"
 #include "core/deepshadow.h"
+#include "core/emptyspace.h"
 #include "core/gl/glbuffer.h"
 #include "core/processor.h"
 #include "core/properties.h"
@@ -38,6 +39,9 @@ namespace lucent {
 ///   filter        the Raycaster's lookup: bilinear (default: between the four texels around
 ///                 a sample) | nearest (one texel, about a quarter of the lookup's cost).
 ///                 Changing it alone re-uses the computed map (statistic "computed" 0).
+///   emptySpaceSkipping  the light's rays jump the bricks before the first occupied one,
+///                 where the transfer function is transparent (default true): the same
+///                 points, fewer samples (not while captureSamples is set).
 /// Statistics: overflowTexels, maxPointsUsed (the most layers a texel filled),
 ///   texelsInVolume (texels whose ray crosses the volume's box).
 class DeepShadowMapper : public Processor {
@@ -63,6 +67,7 @@ public:
     FloatProperty errorBound;
     FloatProperty samplingRate;
     OptionProperty filter;
+    BoolProperty emptySpaceSkipping;
 
     /// For tests and diagnostics, not a property (neither saved nor shown): while set, each
     /// run also reads back the sampled transmittance it compressed, per texel (index
@@ -74,6 +79,7 @@ public:
 
 private:
     std::unique_ptr<Buffer> counters_;
+    OccupancyCache occupancy_;
     std::shared_ptr<const DeepShadowMap> computed_;  // the last map, for filter-only changes
     std::string computedFor_;
     std::map<std::string, double> computedStats_;

@@ -7,6 +7,8 @@
 // DSM_FIXED_STEP m (the rate is 2^m: DeepShadowMapper::wholeStepExponent): whole steps of 2^-m
 // voxels, whose transmittance is m square roots (or -m squarings) instead of a pow, and one
 // partial step at the end, as FIXED_STEP divides the Raycaster's rays; otherwise n equal steps.
+// SKIP_EMPTY (not with DSM_CAPTURE): the rays jump the empty bricks before the first occupied
+// one (lib/emptyspace.glsl, occupancy at unit 15), with the same points (main, below).
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "lib/sampling.glsl"
@@ -20,6 +22,8 @@ layout(std430, binding = 0) buffer Counters {
     uint overflowTexels;  // texels whose points did not fit the layers
     uint maxPointsUsed;   // the most layers a texel filled
     uint texelsInVolume;  // texels whose ray crosses the volume
+    uint samplesLow;      // volume samples taken, a 64-bit count in two words
+    uint samplesHigh;
 };
 #if DSM_CAPTURE
 layout(std430, binding = 1) buffer CapturedSamples { vec2 capturedSamples[]; };
@@ -33,6 +37,9 @@ uniform int layers;
 uniform float errorBound;
 uniform float samplingRate;  // samples per voxel length
 uniform vec3 volumeDims;
+#ifdef SKIP_EMPTY
+#include "lib/emptyspace.glsl"
+#endif
 
 const float UNUSED = 3.0e38;  // DeepShadowMap::kUnused
 const float NO_SLOPE = 3.0e38;
@@ -127,10 +134,19 @@ void takeSample(vec2 s) {
     fitSample(s);
 }
 
+// Adds a texel's samples to the 64-bit count.
+void countSamples(uint n) {
+    uint before = atomicAdd(samplesLow, n);
+    if (before + n < before) atomicAdd(samplesHigh, 1u);  // the low word wrapped
+}
+
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
     beginLightSpace();
+#ifdef SKIP_EMPTY
+    beginEmptySpace();
+#endif
     layerCount = hoisted(layers);
     texel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(texel, mapSize))) return;
@@ -166,7 +182,20 @@ void main() {
         captured = 1u;
 #endif
         float T = 1.0;
-        for (int i = 0; i < n; ++i) {
+        int first = 0;
+#ifdef SKIP_EMPTY
+        // The samples before the first in an occupied brick are transparent: T stays 1. After
+        // a run of T = 1 samples from the origin (s0, 1) the fit is what the run's last sample
+        // alone makes of it: each narrows the slopes to [(1 - e) - 1) / dd, 0], the farthest
+        // the most, none ends the segment, and the last is lastSample. So the run is jumped
+        // and its last sample taken: the same points, bit for bit.
+        first = skipEmptyFront(o + d * s0, d * (s1 - s0), n, (s1 - s0) / h);
+        if (first > 0) {
+            s = vec2(s0 + float(first) * h, 1.0);
+            takeSample(s);
+        }
+#endif
+        for (int i = first; i < n; ++i) {
             float a = classify(transferFunction,
                                sampleIntensity(volume, o + d * (s0 + (float(i) + 0.5) * h))).a;
 #ifdef DSM_FIXED_STEP
@@ -177,6 +206,7 @@ void main() {
             s = vec2(s0 + float(i + 1) * h, T);
             takeSample(s);
         }
+        countSamples(uint(max(n - first, 0)));
 #ifdef DSM_FIXED_STEP
         if (lastDt > 0.0) {  // the partial step, at its centre
             float a = classify(transferFunction,
@@ -184,6 +214,7 @@ void main() {
             if (a > 0.0) T *= pow(max(1.0 - a, 0.0), lastDt);
             s = vec2(s1, T);
             takeSample(s);
+            countSamples(1u);
         }
 #endif
         if (!overflowed && open) storePoint(segmentEnd(origin, lastSample, lo, hi), true);

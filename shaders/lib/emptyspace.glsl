@@ -64,16 +64,23 @@ int lastSampleInBrick(float leave, int i, int n) {
 // (perUnit = n where the samples divide the ray evenly) to those from the first to the last
 // sample in an occupied brick (first = end: none): the empty bricks at both ends, jumped over
 // box by box (emptyRegion) from either end of the ray.
-void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, out int end) {
+// The first of the samples [0, n) (as skipEmptyEnds places them) in an occupied brick; n
+// where there is none.
+int skipEmptyFront(vec3 start, vec3 dir, int n, float perUnit) {
     BoxRay ray = boxRay(start, dir);  // every jump below is along it
-    first = 0;
+    int first = 0;
     while (first < n) {
         vec3 lo, hi;
         if (!emptyRegion(start + dir * ((float(first) + 0.5) / perUnit), lo, hi)) break;
         // Every sample up to where the ray leaves the empty box lies in it.
         first = lastSampleInBrick(boxExit(ray, lo, hi) * perUnit, first, n) + 1;
     }
-    first = min(first, n);  // the last brick may reach beyond the ray's last sample
+    return min(first, n);  // the last brick may reach beyond the ray's last sample
+}
+
+void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, out int end) {
+    first = skipEmptyFront(start, dir, n, perUnit);
+    BoxRay ray = boxRay(start, dir);  // the back's jumps are along it
     end = n;
     while (end > first) {
         vec3 lo, hi;

@@ -19,6 +19,7 @@
 #include "core/scene.h"
 #include "core/shadowdata.h"
 #include "core/transferfunction.h"
+#include "processors/deepshadowmapper.h"
 #include "processors/shadowmapper.h"
 #include "processors/shadowvolume.h"
 #include "testscene.h"
@@ -273,6 +274,82 @@ TEST(EmptySpaceSkipping, LightCachesAreTheSameTexels) {
             EXPECT_EQ(*std::max_element(transmittance[0].begin(), transmittance[0].end()), 1.0f);
         }
     }
+    shaders.clear();
+}
+
+// The DeepShadowMapper's rays jump the empty bricks before the first occupied one and take
+// only the last sample of that transparent run: the same control points bit for bit, for a
+// point and a directional light, whole steps and even ones, a bound and bound 0, with layers
+// to spare and too few (overflowing texels). On the torus the first sample after a jump is
+// nearly always still transparent; a binary block whose faces lie on brick faces, at rates of
+// 1/2 and 1/4, is opaque at the first sample after many jumps, where the fit needs the
+// jumped run's last sample (leaving it out, or taking the one a step before, fails).
+TEST(EmptySpaceSkipping, DeepShadowMapsAreTheSamePoints) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders;
+    auto block = std::make_shared<Volume>(glm::ivec3(46), VoxelType::UInt8);
+    std::fill_n(block->as<std::uint8_t>(), block->voxelCount(), std::uint8_t(0));
+    for (int z = 12; z < 32; ++z)
+        for (int y = 12; y < 32; ++y)
+            for (int x = 12; x < 32; ++x) block->setVoxel(x, y, z, 255);
+    int overflowed = 0;
+    for (int volume = 0; volume < 2; ++volume) {
+        Network net;
+        std::unique_ptr<Processor> made;
+        if (volume == 0) {
+            made = shape("torus", 48);
+        } else {
+            auto feed = std::make_unique<VolumeFeed>();
+            feed->volume = block;
+            made = std::move(feed);
+        }
+        Processor& src = net.addProcessor(std::move(made), "source");
+        auto& tf = add<TransferFunctionSource>(net, "tf");
+        tf.keys.fromString(volume == 0 ? "0 0 0 0 0; 0.4 0 0 0 0; 0.6 1 0.7 0.4 0.6; 1 1 1 1 0.9"
+                                       : "0 0 0 0 0; 0.3 0 0 0 0; 0.35 1 1 1 0.5; 1 1 1 1 0.5");
+        auto& dsm = add<DeepShadowMapper>(net, "dsm");
+        net.connect(*src.outport("volume"), dsm.volume);
+        net.connect(tf.tf, dsm.tf);
+        dsm.resolution.set(40);
+        Evaluator ev(net, gl.get(), &shaders);
+        const std::vector<float> rates = volume == 0 ? std::vector<float>{1.0f, 1.5f}
+                                                     : std::vector<float>{0.5f, 0.25f};
+        for (const char* light : {"type=point;position=2 3 2", "type=directional;position=0.3 1 0.2"})
+            for (float rate : rates)
+                for (float bound : {0.01f, 0.0f})
+                    for (int layers : {16, 3}) {
+                        dsm.light.fromString(light);
+                        dsm.samplingRate.set(rate);
+                        dsm.errorBound.set(bound);
+                        dsm.layers.set(layers);
+                        std::vector<float> points[2];
+                        double overflow[2] = {0, 0}, samples[2] = {0, 0};
+                        for (int skip = 0; skip < 2; ++skip) {
+                            dsm.emptySpaceSkipping.set(skip == 1);
+                            auto rep = ev.evaluate({&dsm});
+                            ASSERT_TRUE(rep.ok()) << rep.errors.front();
+                            EXPECT_EQ(rep.find("dsm")->stats.at("computed"), 1.0);
+                            points[skip] = dsm.deepShadowMap.data()->points->readFloats(2);
+                            overflow[skip] = rep.find("dsm")->stats.at("overflowTexels");
+                            samples[skip] = rep.find("dsm")->stats.at("samples");
+                        }
+                        const std::string what = std::string(volume == 0 ? "torus, " : "block, ") +
+                                                 light + ", rate " + std::to_string(rate) +
+                                                 ", bound " + std::to_string(bound) + ", layers " +
+                                                 std::to_string(layers);
+                        EXPECT_EQ(points[1], points[0]) << what;
+                        EXPECT_EQ(overflow[1], overflow[0]) << what;
+                        overflowed += overflow[0] > 0;
+                        // The air before the object is jumped (measured: a third of the
+                        // samples are left on the torus).
+                        EXPECT_LT(samples[1], 0.8 * samples[0]) << what;
+                        // Not vacuous: some texels are shadowed (T < 1/2 at the last layer).
+                        int shadowed = 0;
+                        for (std::size_t k = 1; k < points[0].size(); k += 2) shadowed += points[0][k] < 0.5f;
+                        EXPECT_GT(shadowed, 100) << what;
+                    }
+    }
+    EXPECT_GT(overflowed, 0);
     shaders.clear();
 }
 
