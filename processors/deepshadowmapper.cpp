@@ -65,7 +65,7 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     const std::string key = lightToString(light.get()) + "|" + std::to_string(res) + "|" +
                             std::to_string(nLayers) + "|" + formatFloat(errorBound.get()) + "|" +
                             formatFloat(samplingRate.get()) +
-                            (emptySpaceSkipping.get() ? "|skip" : "");
+                            (emptySpaceSkipping.get() && !captureSamples ? "|skip" : "");
     if (computed_ && !captureSamples && !volume.hasChanged() && !tf.hasChanged() &&
         key == computedFor_) {
         auto same = std::make_shared<DeepShadowMap>(*computed_);

@@ -43,7 +43,8 @@ namespace lucent {
 ///                 where the transfer function is transparent (default true): the same
 ///                 points, fewer samples (not while captureSamples is set).
 /// Statistics: overflowTexels, maxPointsUsed (the most layers a texel filled),
-///   texelsInVolume (texels whose ray crosses the volume's box).
+///   texelsInVolume (texels whose ray crosses the volume's box), samples (volume samples the
+///   rays took), fixedStep (1: whole steps), computed (0: the last map re-used).
 class DeepShadowMapper : public Processor {
     LUCENT_PROCESSOR(DeepShadowMapper, "DeepShadowMapper", "Lighting",
                      "Deep shadow map: compressed transmittance along the light's rays")

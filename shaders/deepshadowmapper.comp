@@ -186,14 +186,11 @@ void main() {
 #ifdef SKIP_EMPTY
         // The samples before the first in an occupied brick are transparent: T stays 1. After
         // a run of T = 1 samples from the origin (s0, 1) the fit is what the run's last sample
-        // alone makes of it: each narrows the slopes to [(1 - e) - 1) / dd, 0], the farthest
-        // the most, none ends the segment, and the last is lastSample. So the run is jumped
-        // and its last sample taken: the same points, bit for bit.
-        first = skipEmptyFront(o + d * s0, d * (s1 - s0), n, (s1 - s0) / h);
-        if (first > 0) {
-            s = vec2(s0 + float(first) * h, 1.0);
-            takeSample(s);
-        }
+        // alone makes of it: each narrows the slopes to [(max(1 - e, 0) - 1) / dd, 0], the
+        // farthest the most, and none ends the segment. So the loop starts at the run's last
+        // sample, which it takes as it takes every other (the same code, so the same
+        // rounding): the same points, bit for bit.
+        first = max(skipEmptyFront(o + d * s0, d * (s1 - s0), n, (s1 - s0) / h) - 1, 0);
 #endif
         for (int i = first; i < n; ++i) {
             float a = classify(transferFunction,

@@ -1,6 +1,7 @@
 // Empty-space skipping (core/emptyspace.h, docs/performance.md): the occupancy of the
-// bricks of brickSize^3 voxels and of their sub-bricks (emptyRegion). Needs `volumeDims`. The Raycaster, the ShadowMapper and the ShadowVolume bind
-// the occupancy to unit 15 when their `emptySpaceSkipping` is on (define SKIP_EMPTY;
+// bricks of brickSize^3 voxels and of their sub-bricks (emptyRegion). Needs `volumeDims`.
+// The Raycaster, the RayTracer, the ShadowMapper, the ShadowVolume and the DeepShadowMapper
+// bind the occupancy to unit 15 when their `emptySpaceSkipping` is on (define SKIP_EMPTY;
 // OccupancyCache::bind).
 #pragma once
 #include "lib/box.glsl"
@@ -60,14 +61,10 @@ int lastSampleInBrick(float leave, int i, int n) {
     return max(int(ceil(clamp(leave - 0.5, 0.0, float(n)))) - 1, i);
 }
 
-// Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / perUnit
-// (perUnit = n where the samples divide the ray evenly) to those from the first to the last
-// sample in an occupied brick (first = end: none): the empty bricks at both ends, jumped over
-// box by box (emptyRegion) from either end of the ray.
-// The first of the samples [0, n) (as skipEmptyEnds places them) in an occupied brick; n
-// where there is none.
-int skipEmptyFront(vec3 start, vec3 dir, int n, float perUnit) {
-    BoxRay ray = boxRay(start, dir);  // every jump below is along it
+// The first of the samples [0, n) of a ray at start + dir (i + 0.5) / perUnit that lies in an
+// occupied brick, n where none does: the empty bricks jumped over box by box (emptyRegion).
+// `ray` is boxRay(start, dir).
+int skipEmptyFrontAlong(BoxRay ray, vec3 start, vec3 dir, int n, float perUnit) {
     int first = 0;
     while (first < n) {
         vec3 lo, hi;
@@ -78,9 +75,17 @@ int skipEmptyFront(vec3 start, vec3 dir, int n, float perUnit) {
     return min(first, n);  // the last brick may reach beyond the ray's last sample
 }
 
+int skipEmptyFront(vec3 start, vec3 dir, int n, float perUnit) {
+    return skipEmptyFrontAlong(boxRay(start, dir), start, dir, n, perUnit);
+}
+
+// Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / perUnit
+// (perUnit = n where the samples divide the ray evenly) to those from the first to the last
+// sample in an occupied brick (first = end: none): the empty bricks at both ends, jumped over
+// box by box (emptyRegion) from either end of the ray.
 void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, out int end) {
-    first = skipEmptyFront(start, dir, n, perUnit);
-    BoxRay ray = boxRay(start, dir);  // the back's jumps are along it
+    BoxRay ray = boxRay(start, dir);  // every jump is along it
+    first = skipEmptyFrontAlong(ray, start, dir, n, perUnit);
     end = n;
     while (end > first) {
         vec3 lo, hi;
