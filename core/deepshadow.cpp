@@ -39,40 +39,35 @@ std::vector<DeepShadowPoint> sampleTransmittance(double s0, double s1, double vo
                                                  double rate,
                                                  const std::function<double(double)>& alpha,
                                                  std::optional<int> wholeStepExponent) {
-    double L = (s1 - s0) * voxelsPerDepth;
+    const double L = (s1 - s0) * voxelsPerDepth;
+    std::vector<DeepShadowPoint> samples{{s0, 1.0}};
+    // n steps of h in depth and dt voxel lengths: whole steps of 2^-m voxels (the rest of the
+    // ray one partial step after them), or the ray divided evenly.
+    int n = 0;
+    double h = 0.0, dt = 0.0, total = 0.0;
     if (wholeStepExponent) {
-        const double total = L * rate, dt = std::ldexp(1.0, -*wholeStepExponent);
-        std::vector<DeepShadowPoint> samples{{s0, 1.0}};
+        total = L * rate;
         if (!(total > 0.0)) return samples;
-        const int n = int(std::floor(total));
-        const double h = (s1 - s0) / total;
-        samples.reserve(std::size_t(n) + 2);
-        double T = 1.0;
-        for (int i = 0; i < n; ++i) {
-            double a = alpha(s0 + (double(i) + 0.5) * h);
-            if (a > 0.0) T *= std::pow(std::max(1.0 - a, 0.0), dt);
-            samples.push_back({s0 + double(i + 1) * h, T});
-        }
-        if (total > double(n)) {
-            double a = alpha(0.5 * (s0 + double(n) * h + s1));
-            if (a > 0.0) T *= std::pow(std::max(1.0 - a, 0.0), (total - double(n)) * dt);
-            samples.push_back({s1, T});
-        }
-        return samples;
+        n = int(std::floor(total));
+        h = (s1 - s0) / total;
+        dt = std::ldexp(1.0, -*wholeStepExponent);
+    } else {
+        const double nd = std::ceil(L * rate);
+        n = !(nd >= 1.0) ? 1 : nd >= double(kDeepShadowMaxSteps) ? kDeepShadowMaxSteps : int(nd);
+        h = (s1 - s0) / double(n);
+        dt = L / double(n);
     }
-    double nd = std::ceil(L * rate);
-    int n = !(nd >= 1.0) ? 1 : nd >= double(kDeepShadowMaxSteps) ? kDeepShadowMaxSteps : int(nd);
-    double h = (s1 - s0) / double(n);
-    double dt = L / double(n);
-    std::vector<DeepShadowPoint> samples;
-    samples.reserve(std::size_t(n) + 1);
-    samples.push_back({s0, 1.0});
+    samples.reserve(std::size_t(n) + 2);
     double T = 1.0;
-    for (int i = 0; i < n; ++i) {
-        double a = alpha(s0 + (double(i) + 0.5) * h);
-        if (a > 0.0) T *= std::pow(std::max(1.0 - a, 0.0), dt);
-        samples.push_back({s0 + double(i + 1) * h, T});
-    }
+    // One step: opacity at depth `mid`, T at its end `end`.
+    auto step = [&](double mid, double end, double voxels) {
+        const double a = alpha(mid);
+        if (a > 0.0) T *= std::pow(std::max(1.0 - a, 0.0), voxels);
+        samples.push_back({end, T});
+    };
+    for (int i = 0; i < n; ++i) step(s0 + (double(i) + 0.5) * h, s0 + double(i + 1) * h, dt);
+    if (wholeStepExponent && total > double(n))
+        step(0.5 * (s0 + double(n) * h + s1), s1, (total - double(n)) * dt);
     return samples;
 }
 

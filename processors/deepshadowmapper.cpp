@@ -110,9 +110,10 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
     program->setUniform("samplingRate", samplingRate.get());
 
     if (!counters_) counters_ = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
-    const std::uint32_t zero[5] = {0, 0, 0, 0, 0};
+    const std::uint32_t zero[3] = {0, 0, 0};
     counters_->setData(sizeof zero, zero, GL_DYNAMIC_READ);
     counters_->bindBase(0);
+    resetCounter64(sampleCounter_, 3);  // SAMPLE_COUNTER_BINDING in deepshadowmapper.comp
 
     // A ray crosses at most the box diagonal, length(dims) voxel lengths: n + 1 samples with
     // even steps, at most floor(L rate) + 2 with whole ones (the partial step's).
@@ -140,13 +141,13 @@ void DeepShadowMapper::process(ProcessContext& ctx) {
                     GL_BUFFER_UPDATE_BARRIER_BIT);
     glBindImageTexture(0, 0, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32F);
 
-    std::uint32_t words[5] = {0, 0, 0, 0, 0};
+    std::uint32_t words[3] = {0, 0, 0};
     glGetNamedBufferSubData(counters_->id(), 0, sizeof words, words);
     out->overflowTexels = std::int64_t(words[0]);
     ctx.stats["overflowTexels"] = double(words[0]);
     ctx.stats["maxPointsUsed"] = double(words[1]);
     ctx.stats["texelsInVolume"] = double(words[2]);
-    ctx.stats["samples"] = double((std::uint64_t(words[4]) << 32) | words[3]);
+    ctx.stats["samples"] = double(readCounter64(*sampleCounter_));
     computedStats_ = ctx.stats;
     ctx.stats["computed"] = 1.0;
     computedFor_ = key;

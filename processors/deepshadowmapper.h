@@ -80,6 +80,7 @@ public:
 
 private:
     std::unique_ptr<Buffer> counters_;
+    std::unique_ptr<Buffer> sampleCounter_;  // the rays' samples (lib/samplecounter.glsl)
     OccupancyCache occupancy_;
     std::shared_ptr<const DeepShadowMap> computed_;  // the last map, for filter-only changes
     std::string computedFor_;

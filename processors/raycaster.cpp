@@ -240,20 +240,12 @@ void Raycaster::updateOccupancy(const Inputs& in) {
 }
 
 void Raycaster::resetSampleCounter() {
-    if (!countSamples.get()) return;
-    if (!sampleCounter_) sampleCounter_ = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
-    const std::uint32_t zero[2] = {0, 0};
-    sampleCounter_->setData(sizeof zero, zero, GL_DYNAMIC_READ);
-    sampleCounter_->bindBase(0);
+    if (countSamples.get()) resetCounter64(sampleCounter_, 0);
 }
 
 void Raycaster::readSampleCounter(ProcessContext& ctx) const {
     if (!countSamples.get() || !sampleCounter_) return;
-    // A 64-bit count in two 32-bit words: low word, carries into the high word.
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::uint32_t words[2] = {0, 0};
-    glGetNamedBufferSubData(sampleCounter_->id(), 0, sizeof words, words);
-    ctx.stats["samples"] = double(words[0]) + double(words[1]) * 4294967296.0;
+    ctx.stats["samples"] = double(readCounter64(*sampleCounter_));
 }
 
 void Raycaster::process(ProcessContext& ctx) {

@@ -22,9 +22,9 @@ layout(std430, binding = 0) buffer Counters {
     uint overflowTexels;  // texels whose points did not fit the layers
     uint maxPointsUsed;   // the most layers a texel filled
     uint texelsInVolume;  // texels whose ray crosses the volume
-    uint samplesLow;      // volume samples taken, a 64-bit count in two words
-    uint samplesHigh;
 };
+#define SAMPLE_COUNTER_BINDING 3
+#include "lib/samplecounter.glsl"
 #if DSM_CAPTURE
 layout(std430, binding = 1) buffer CapturedSamples { vec2 capturedSamples[]; };
 // Per texel the number of samples, | 0x80000000 when the texel overflowed.
@@ -132,12 +132,6 @@ void takeSample(vec2 s) {
     ++captured;
 #endif
     fitSample(s);
-}
-
-// Adds a texel's samples to the 64-bit count.
-void countSamples(uint n) {
-    uint before = atomicAdd(samplesLow, n);
-    if (before + n < before) atomicAdd(samplesHigh, 1u);  // the low word wrapped
 }
 
 void main() {

@@ -193,11 +193,7 @@ layout(location = 0) out vec4 fragColor;
 const int MAX_SAMPLES = 1 << 20;
 
 #ifdef COUNT_SAMPLES
-layout(std430, binding = 0) buffer SampleCounter { uint samplesLow; uint samplesHigh; };
-void countSamples(uint n) {
-    uint before = atomicAdd(samplesLow, n);
-    if (before + n < before) atomicAdd(samplesHigh, 1u);  // the low word wrapped
-}
+#include "lib/samplecounter.glsl"
 #endif
 
 #if SHADING || RAY_SPAWN

@@ -88,4 +88,18 @@ void VertexArray::attribute(GLuint index, const Buffer& buf, int components, GLe
 
 void VertexArray::setIndexBuffer(const Buffer& buf) { glVertexArrayElementBuffer(id_, buf.id()); }
 
+void resetCounter64(std::unique_ptr<Buffer>& buffer, GLuint index) {
+    if (!buffer) buffer = std::make_unique<Buffer>(GL_SHADER_STORAGE_BUFFER);
+    const std::uint32_t zero[2] = {0, 0};
+    buffer->setData(sizeof zero, zero, GL_DYNAMIC_READ);
+    buffer->bindBase(index);
+}
+
+std::uint64_t readCounter64(const Buffer& buffer) {
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::uint32_t words[2] = {0, 0};
+    glGetNamedBufferSubData(buffer.id(), 0, sizeof words, words);
+    return (std::uint64_t(words[1]) << 32) | words[0];
+}
+
 }  // namespace lucent

@@ -3,6 +3,8 @@
 #include <GL/glew.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 
 namespace lucent {
 
@@ -33,6 +35,12 @@ private:
     GLenum target_;
     std::size_t size_ = 0;
 };
+
+/// A 64-bit count that shaders keep in two 32-bit words, low then high
+/// (shaders/lib/samplecounter.glsl): makes `buffer` where it is null, zeroes it and binds it
+/// to shader storage binding `index`; reads it back after the passes.
+void resetCounter64(std::unique_ptr<Buffer>& buffer, GLuint index);
+std::uint64_t readCounter64(const Buffer& buffer);
 
 class VertexArray {
 public:

@@ -34,6 +34,17 @@ std::unique_ptr<VolumeSource> shape(const char* name, int size) {
     return src;
 }
 
+/// A 46^3 binary volume, opaque (255) on voxels 12-31 along every axis: a block whose faces
+/// lie on faces of 4^3 bricks (bricks 3-7), in a volume that ends in a partial brick.
+std::shared_ptr<Volume> blockOnBrickFaces() {
+    auto v = std::make_shared<Volume>(glm::ivec3(46), VoxelType::UInt8);
+    std::fill_n(v->as<std::uint8_t>(), v->voxelCount(), std::uint8_t(0));
+    for (int z = 12; z < 32; ++z)
+        for (int y = 12; y < 32; ++y)
+            for (int x = 12; x < 32; ++x) v->setVoxel(x, y, z, 255);
+    return v;
+}
+
 /// Renders with skipping off and on (emptySpaceMode `mode`); expects identical pixels and
 /// returns the two sample counts.
 std::pair<double, double> compareSkipping(Scene& s, const char* mode = "bricks") {
@@ -140,12 +151,7 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
 TEST(EmptySpaceSkipping, PartialBricksAtTheFarEdgeAreCountedOnce) {
     static_assert(46 % kDefaultBrickSize != 0, "the volume must end in a partial brick");
     auto feed = std::make_unique<VolumeFeed>();
-    auto v = std::make_shared<Volume>(glm::ivec3(46), VoxelType::UInt8);
-    std::fill_n(v->as<std::uint8_t>(), v->voxelCount(), std::uint8_t(0));
-    for (int z = 12; z < 32; ++z)
-        for (int y = 12; y < 32; ++y)
-            for (int x = 12; x < 32; ++x) v->setVoxel(x, y, z, 255);
-    feed->volume = v;
+    feed->volume = blockOnBrickFaces();
     Scene s(std::move(feed));
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.6 1 0.8 0.6 0.05; 1 1 1 1 0.05");
@@ -287,11 +293,7 @@ TEST(EmptySpaceSkipping, LightCachesAreTheSameTexels) {
 TEST(EmptySpaceSkipping, DeepShadowMapsAreTheSamePoints) {
     auto gl = GLContext::create(GLBackend::OSMesa);
     ShaderManager shaders;
-    auto block = std::make_shared<Volume>(glm::ivec3(46), VoxelType::UInt8);
-    std::fill_n(block->as<std::uint8_t>(), block->voxelCount(), std::uint8_t(0));
-    for (int z = 12; z < 32; ++z)
-        for (int y = 12; y < 32; ++y)
-            for (int x = 12; x < 32; ++x) block->setVoxel(x, y, z, 255);
+    const std::shared_ptr<Volume> block = blockOnBrickFaces();
     int overflowed = 0;
     for (int volume = 0; volume < 2; ++volume) {
         Network net;

@@ -16,6 +16,20 @@ using namespace lucent;
 using namespace lucent::test;
 
 
+namespace {
+
+/// A 24^3 sphere, and a transfer function that shows its shell: the rectangle-pass tests'
+/// scene.
+std::unique_ptr<VolumeSource> smallSphere() {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set("sphere");
+    src->size.set(24);
+    return src;
+}
+constexpr const char* kSphereShellTF = "0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.5; 1 1 1 1 0.9";
+
+}  // namespace
+
 // Which rates take whole steps (FIXED_STEP, SHADOW_FIXED_STEP, DSM_FIXED_STEP): exactly 2^m
 // with |m| <= 6, and with a volume, only where its diagonal stays under the shader's limit.
 TEST(RaycasterTest, WholeStepsAtPowersOfTwoWithinTheSampleLimit) {
@@ -147,20 +161,14 @@ TEST(RaycasterTest, PixelsBeyondTheBoxKeepTheBackgroundAcrossFrames) {
         s.run();
         return std::make_pair(s.grab->image, s.rc->image.data()->depth().readFloats(1));
     };
-    const auto sphere = [] {
-        auto src = std::make_unique<VolumeSource>();
-        src->generator.set("sphere");
-        src->size.set(24);
-        return src;
-    };
     const auto setUp = [](Scene& s) {
         s.net->setImageSize({64, 48});
-        s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.5; 1 1 1 1 0.9");
+        s.tf->keys.fromString(kSphereShellTF);
     };
     using Frame = std::pair<Image, std::vector<float>>;
     Frame moved, recolored, back;
     {
-        Scene moving(sphere());  // one context at a time
+        Scene moving(smallSphere());  // one context at a time
         setUp(moving);
         render(moving, wide, "0.1 0.2 0.3 1");
         moved = render(moving, corner, "0.1 0.2 0.3 1");
@@ -175,7 +183,7 @@ TEST(RaycasterTest, PixelsBeyondTheBoxKeepTheBackgroundAcrossFrames) {
     for (const auto& [camera, background, got] :
          {std::tuple{corner, "0.1 0.2 0.3 1", &moved}, std::tuple{corner, "0.5 0.4 0.3 0.8", &recolored},
           std::tuple{wide, "0.5 0.4 0.3 0.8", &back}}) {
-        Scene fresh(sphere());
+        Scene fresh(smallSphere());
         setUp(fresh);
         const Frame want = render(fresh, camera, background);
         EXPECT_EQ(got->first.pixels, want.first.pixels) << camera << ", background " << background;
@@ -209,14 +217,8 @@ TEST(RaycasterTest, AFrameThatFailsAfterAResizeLeavesNothingUncleared) {
     }
     const auto writeFrag = [&](const std::string& text) { std::ofstream(frag) << text; };
     const char* corner = "eye=0 0 12;center=2.5 2 0;up=0 1 0;fovy=30";
-    const auto sphere = [] {
-        auto src = std::make_unique<VolumeSource>();
-        src->generator.set("sphere");
-        src->size.set(24);
-        return src;
-    };
     const auto setUp = [&](Scene& s) {
-        s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.5; 1 1 1 1 0.9");
+        s.tf->keys.fromString(kSphereShellTF);
         s.eep->camera.fromString(corner);
         s.rc->background.fromString("0.1 0.2 0.3 1");
     };
@@ -226,7 +228,7 @@ TEST(RaycasterTest, AFrameThatFailsAfterAResizeLeavesNothingUncleared) {
         std::unique_ptr<Scene> made;
         {
             ScopedEnv path("LUCENT_SHADER_PATH", tree.c_str());
-            made = std::make_unique<Scene>(sphere());
+            made = std::make_unique<Scene>(smallSphere());
         }
         Scene& s = *made;
         setUp(s);
@@ -244,7 +246,7 @@ TEST(RaycasterTest, AFrameThatFailsAfterAResizeLeavesNothingUncleared) {
         image = s.grab->image;
         depth = s.rc->image.data()->depth().readFloats(1);
     }
-    Scene fresh(sphere());
+    Scene fresh(smallSphere());
     setUp(fresh);
     fresh.net->setImageSize({80, 60});
     fresh.run();
