@@ -201,6 +201,44 @@ double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ive
 OccupancyCache::OccupancyCache(int brickSize) : brickSize_(std::max(1, brickSize)) {}
 OccupancyCache::~OccupancyCache() = default;
 
+std::vector<TextureBox> occupiedCover(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks,
+                                      int brickSize, glm::ivec3 dims, int cellBricks) {
+    if (occupied.size() != brickCount(bricks))
+        throw Error("occupiedCover: " + std::to_string(occupied.size()) + " bricks for a grid of " +
+                    formatSize(bricks));
+    if (cellBricks < 1 || brickSize < 1)
+        throw Error("occupiedCover: cells of " + std::to_string(cellBricks) + " bricks of " +
+                    std::to_string(brickSize) + " voxels");
+    const glm::ivec3 cells = (bricks + cellBricks - 1) / cellBricks;
+    std::vector<std::uint8_t> full(brickCount(cells), 0);
+    for (int z = 0; z < bricks.z; ++z)
+        for (int y = 0; y < bricks.y; ++y)
+            for (int x = 0; x < bricks.x; ++x)
+                if (occupied[brickIndex(bricks, x, y, z)])
+                    full[brickIndex(cells, x / cellBricks, y / cellBricks, z / cellBricks)] = 1;
+    const auto at = [&](int x, int y, int z) {
+        return x >= 0 && y >= 0 && z >= 0 && x < cells.x && y < cells.y && z < cells.z &&
+               full[brickIndex(cells, x, y, z)] != 0;
+    };
+    const glm::vec3 cellExtent = glm::vec3(float(cellBricks * brickSize)) / glm::vec3(dims);
+    std::vector<TextureBox> boxes;
+    for (int z = 0; z < cells.z; ++z)
+        for (int y = 0; y < cells.y; ++y)
+            for (int x = 0; x < cells.x; ++x) {
+                if (!at(x, y, z)) continue;
+                bool inside = true;  // every 26-neighbour holds an occupied brick
+                for (int k = -1; k <= 1 && inside; ++k)
+                    for (int j = -1; j <= 1 && inside; ++j)
+                        for (int i = -1; i <= 1 && inside; ++i)
+                            inside = at(x + i, y + j, z + k);
+                if (inside) continue;
+                const glm::vec3 c{float(x), float(y), float(z)};
+                boxes.push_back({glm::clamp(c * cellExtent, 0.0f, 1.0f),
+                                 glm::clamp((c + 1.0f) * cellExtent, 0.0f, 1.0f)});
+            }
+    return boxes;
+}
+
 void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
                             double isoValue, double margin) {
     if (!ranges_ || volume_.lock() != volume) {
@@ -221,6 +259,9 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
     const std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
     interiorEmpty_ = lucent::interiorEmptyFraction(occupied, ranges_->bricks);
     const std::vector<std::uint8_t> distance = emptyDistance(occupied, ranges_->bricks);
+    cover_ = occupiedCover(occupied, ranges_->bricks, ranges_->brickSize, volume->dims());
+    coverReady_ = cover_.size() <= kMaxCoverBoxes;
+    if (!coverReady_) cover_.clear();
     std::vector<std::uint8_t> masks(occupied.size(), 0xff);
     if (subRanges_)
         masks = subBrickMasks(brickOccupancy(*subRanges_, tf, isoValue, margin), subRanges_->bricks,

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/screencover.h"
 #include "core/transferfunction.h"
 
 namespace lucent {
@@ -66,6 +67,19 @@ std::vector<std::uint8_t> subBrickMasks(const std::vector<std::uint8_t>& subOccu
 /// the last occupied one (SKIP_ENDS) samples about this fraction of its samples for nothing.
 double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
 
+/// Boxes (texture space) that every ray meeting an occupied brick also meets, where the ray
+/// comes from outside the occupied region (from an eye outside it, or along parallel lines):
+/// the cells of cellBricks^3 bricks that hold an occupied brick and have a 26-neighbour that
+/// holds none, or lie on the grid's border. A ray from outside that reaches an occupied brick
+/// crosses the region's boundary in such a cell, so the cells inside need no box. A ray caster
+/// leaves out the pixels off their projection (ScreenCover::addBoxes). Each box is the whole
+/// cell, clamped to [0,1]^3; `dims` are the volume's voxels.
+std::vector<TextureBox> occupiedCover(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks,
+                                      int brickSize, glm::ivec3 dims, int cellBricks = 2);
+/// OccupancyCache keeps no cover beyond this many boxes (scattered occupancy, where the
+/// projection costs the CPU more than it leaves out).
+inline constexpr std::size_t kMaxCoverBoxes = 1 << 15;
+
 /// emptySpaceMode auto skips at the rays' ends only up to this interiorEmptyFraction: beyond
 /// it the samples in the empty bricks inside cost more than the test at every sample. On
 /// the MRI with ever more of its inside made transparent the Phong frames crossed over at
@@ -95,6 +109,10 @@ public:
     /// Whether a processor with emptySpaceMode `mode` (ends | bricks | auto) skips at the
     /// rays' ends only (SKIP_ENDS) for the current occupancy.
     bool skipEndsOnly(const std::string& mode) const;
+    /// occupiedCover of the current occupancy, nothing where it would take more than
+    /// kMaxCoverBoxes boxes (coverReady false).
+    const std::vector<TextureBox>& cover() const { return cover_; }
+    bool coverReady() const { return texture_ != nullptr && coverReady_; }
 
 private:
     int brickSize_;
@@ -106,6 +124,8 @@ private:
     double iso_ = -1.0;
     double margin_ = 0.0;
     double interiorEmpty_ = 0.0;
+    std::vector<TextureBox> cover_;
+    bool coverReady_ = false;
 };
 
 }  // namespace lucent

@@ -107,13 +107,11 @@ void clearOutside(const RenderTarget& target, const glm::vec4& c, const glm::ive
     glDisable(GL_SCISSOR_TEST);
 }
 
-void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
-                          const std::optional<glm::ivec4>& scissor) {
+namespace {
+void depthWritingDraws(const RenderTarget& target, Program& program, const VertexArray& empty,
+                       const std::vector<glm::ivec4>* scissors) {
     target.activate();
-    if (scissor) {
-        glEnable(GL_SCISSOR_TEST);
-        glScissor((*scissor)[0], (*scissor)[1], (*scissor)[2] - (*scissor)[0], (*scissor)[3] - (*scissor)[1]);
-    }
+    if (scissors) glEnable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     // Depth is written by the shader (first hit); the test must not discard fragments.
@@ -121,12 +119,36 @@ void drawDepthWritingPass(const RenderTarget& target, Program& program, const Ve
     glDepthFunc(GL_ALWAYS);
     program.use();
     empty.bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (scissors) {
+        for (const glm::ivec4& r : *scissors) {
+            if (r[2] <= r[0] || r[3] <= r[1]) continue;
+            glScissor(r[0], r[1], r[2] - r[0], r[3] - r[1]);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+    } else {
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     glDepthFunc(GL_LESS);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
     VertexArray::unbind();
     RenderTarget::deactivate();
+}
+}  // namespace
+
+void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
+                          const std::optional<glm::ivec4>& scissor) {
+    if (scissor) {
+        const std::vector<glm::ivec4> one{*scissor};
+        depthWritingDraws(target, program, empty, &one);
+    } else {
+        depthWritingDraws(target, program, empty, nullptr);
+    }
+}
+
+void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
+                          const std::vector<glm::ivec4>& scissors) {
+    depthWritingDraws(target, program, empty, &scissors);
 }
 
 }  // namespace lucent

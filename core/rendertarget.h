@@ -80,5 +80,9 @@ void clearOutside(const RenderTarget& target, const glm::vec4& c, const glm::ive
 /// GL_LESS, no target bound.
 void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
                           const std::optional<glm::ivec4>& scissor = std::nullopt);
+/// The same pass over the pixels of each of the rectangles `scissors` (disjoint, as
+/// ScreenCover::rects gives them): one draw each, nothing where there are none.
+void drawDepthWritingPass(const RenderTarget& target, Program& program, const VertexArray& empty,
+                          const std::vector<glm::ivec4>& scissors);
 
 }  // namespace lucent

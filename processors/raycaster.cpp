@@ -37,7 +37,7 @@ Raycaster::Raycaster() : RaycastingProperties(Role::Gpu) {
              &samplingRate, &ertThreshold, &background, &camera, &shading, &ambient, &diffuse,
              &specular, &lighting, &ka, &kd, &ks, &shininess, &light, &gradient, &gradientSource,
              &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias, &emptySpaceSkipping,
-             &emptySpaceMode, &countSamples})
+             &emptySpaceMode, &skipEmptyPixels, &countSamples})
         addProperty(*p);
 }
 
@@ -280,16 +280,36 @@ void Raycaster::process(ProcessContext& ctx) {
         in.entry->boxToClip() ? boxPixelRect(*in.entry->boxToClip(), in.size) : std::nullopt;
     const glm::vec4 bg = background.get();
     const glm::vec4 cleared(glm::vec3(bg) * bg.a, bg.a);  // overBackground(0, bg), to the bit
+    // Skipping (skipEmptyPixels), the pass also leaves out the rectangle's pixels whose rays
+    // meet no occupied brick (ScreenCover, occupiedCover): on the MRI two fifths of its SIMD
+    // groups sample nothing. Their rays would come out as the background and the far depth,
+    // to the bit, so the pixels of the last pass that this one leaves out are drawn rather
+    // than cleared: llvmpipe's scissored clears are drawn quads, one per piece.
+    ScreenCover cover(in.size);
+    bool tight = false;
+    if (rect) {
+        tight = skipEmptyPixels.get() && skipping() && occupancy_.coverReady() &&
+                cover.addBoxes(*in.entry->boxToClip(), occupancy_.cover());
+        if (!tight) cover.addRect(*rect);
+        cover.clip(*rect);
+    } else {
+        cover.addRect(whole);
+    }
+    ScreenCover drawn = cover;
     if (rect) {
         if (!written_ || cleared != clearedTo_) {
             target_->clear(cleared);
+        } else if (tight) {
+            drawn.unite(*written_);
         } else {
-            clearOutside(*target_, cleared, *written_, *rect);
+            for (const glm::ivec4& r : written_->rects()) clearOutside(*target_, cleared, r, *rect);
         }
         clearedTo_ = cleared;
     }
-    written_ = rect ? *rect : whole;
-    drawDepthWritingPass(*target_, *program, *empty_, rect);
+    written_ = cover;
+    const std::vector<glm::ivec4> rects = drawn.rects();
+    ctx.stats["pixels"] = double(drawn.pixelCount());
+    drawDepthWritingPass(*target_, *program, *empty_, rects);
     readSampleCounter(ctx);
     reportSkipping(ctx, skipsEndsOnly());
     image.setData(target_);

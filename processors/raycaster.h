@@ -7,6 +7,7 @@
 #include "core/colorbleedingdata.h"
 #include "core/datatypes.h"
 #include "core/emptyspace.h"
+#include "core/screencover.h"
 #include "core/gl/glbuffer.h"
 #include "core/gradientvolume.h"
 #include "core/processor.h"
@@ -153,10 +154,11 @@ protected:
     OccupancyCache occupancy_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
-    // The rectangle the last pass wrote (boxPixelRect; the whole target without one; nothing
-    // where the target is new and all of it must be cleared), and the color the target's
-    // other pixels were cleared to.
-    std::optional<glm::ivec4> written_;
+    // The pixels the last pass may have left other than the background (its ScreenCover:
+    // boxPixelRect's rectangle, or the pixels whose rays may meet an occupied brick; the whole
+    // target without a rectangle; nothing where the target is new and all of it must be
+    // cleared), and the color the target's other pixels were cleared to.
+    std::optional<ScreenCover> written_;
     glm::vec4 clearedTo_{0.0f};
 };
 

@@ -108,6 +108,11 @@ RaycastingProperties::RaycastingProperties(Role role, bool gpu)
                            "that look for hits: always bricks)"
                          : "Ignored (the reference samples everywhere)",
                      emptySpaceModeOptions(), "auto", program(gpu)),
+      skipEmptyPixels("skipEmptyPixels", "Skip empty pixels",
+                      gpu ? "With empty-space skipping: leave the pixels whose rays meet no "
+                            "occupied brick out of the pass (the image does not change)"
+                          : "Ignored (the reference samples every pixel)",
+                      true, parameters),
       countSamples("countSamples", "Count samples",
                    gpu ? "Report the number of volume samples taken (statistic 'samples')"
                        : "Ignored (the reference reports no statistic)",

@@ -47,6 +47,7 @@ struct RaycastingProperties {
     FloatProperty shadowBias;
     BoolProperty emptySpaceSkipping;
     OptionProperty emptySpaceMode;
+    BoolProperty skipEmptyPixels;
     BoolProperty countSamples;
 
 private:

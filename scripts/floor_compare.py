@@ -68,7 +68,11 @@ def main():
     floor_ns, counts = [], {}
     renderer = ""
     for r in range(a.rounds):
-        (f_ns, f_samples), renderer = run(a.lucent, "showcase.xml", ["raycaster.shading=none"],
+        # The floor casts every ray of the box's rectangle, as it always has: the Raycaster's
+        # leaving out of pixels without occupied bricks (skipEmptyPixels) is Lucent's, not the
+        # floor's.
+        (f_ns, f_samples), renderer = run(a.lucent, "showcase.xml",
+                                          ["raycaster.shading=none", "raycaster.skipEmptyPixels=false"],
                                           a.size, a.frames, True)
         floor_ns.append(f_ns)
         counts["floor"] = f_samples

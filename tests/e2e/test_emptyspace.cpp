@@ -20,6 +20,7 @@
 #include "core/shadowdata.h"
 #include "core/transferfunction.h"
 #include "processors/deepshadowmapper.h"
+#include "processors/referenceraycaster.h"
 #include "processors/shadowmapper.h"
 #include "processors/shadowvolume.h"
 #include "testscene.h"
@@ -121,7 +122,7 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
     // Visible from the value 0.6 on (radius 0.27): the corner bricks are empty.
     s.tf->keys.fromString("0 0 0 0 0; 0.6 0 0 0 0; 0.8 1 0.6 0.3 0.5; 1 1 1 1 0.9");
     s.rc->shading.set("phong");
-    for (const char* camera : {"eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35",
+    for (const char* camera : {"eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35;projection=perspective",
                                "eye=0.85 0.85 0.85;center=0 0 0;up=0 1 0;fovy=60",
                                "eye=2 1 2.5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=1.6"}) {
         s.eep->camera.fromString(camera);
@@ -143,6 +144,60 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
     EXPECT_TRUE(skippedEndsOnly(s));
 }
 
+// The pass leaves out the pixels whose rays meet no occupied brick (skipEmptyPixels,
+// ScreenCover and occupiedCover): the same image and depth, to the bit, as the pass over the
+// box's whole rectangle, frame after frame while the camera moves (the pixels the last frame
+// drew and this one leaves out come back as the background), with fewer pixels drawn (a
+// view's second frame draws only its own; its first also the last view's). The
+// last views put the eye inside the volume, where no cover is made and every pixel is drawn.
+TEST(EmptySpaceSkipping, SkippedPixelsKeepTheImage) {
+    Scene s(shape("sphere", 40));
+    s.net->setImageSize({128, 96});
+    // Visible from the value 0.6 on (radius 0.27 of the box): the box's corners are empty.
+    s.tf->keys.fromString("0 0 0 0 0; 0.6 0 0 0 0; 0.8 1 0.6 0.3 0.5; 1 1 1 1 0.9");
+    s.rc->shading.set("phong");
+    // Every view names its projection: a camera string keeps the keys it leaves out.
+    const std::vector<const char*> views{
+        "eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35;projection=perspective",
+        "eye=0 0 4;center=0.45 0.3 0;up=0 1 0;fovy=30;projection=perspective",   // the sphere near a corner
+        "eye=-2.5 0.4 1.5;center=0 0 0;up=0 1 0;fovy=40;projection=perspective",
+        "eye=2 1 2.5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=1.6",
+        "eye=0.35 0.3 0.3;center=0 0 0;up=0 1 0;fovy=70;projection=perspective",  // inside the volume, outside the sphere
+        "eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35;projection=perspective"};
+    struct Frame {
+        Image image;
+        std::vector<float> depth;
+        double pixels = 0.0;
+    };
+    const auto frames = [&](bool skipPixels) {
+        s.rc->skipEmptyPixels.set(skipPixels);
+        std::vector<Frame> out;
+        for (const char* v : views) {
+            s.eep->camera.fromString(v);
+            s.run();
+            Frame f{s.grab->image, s.rc->image.data()->depth().readFloats(1), 0.0};
+            // The view again: now only its own pixels are drawn.
+            s.rc->invalidate(InvalidationLevel::InvalidResult);
+            f.pixels = s.run().find("raycaster")->stats.at("pixels");
+            out.push_back(f);
+        }
+        return out;
+    };
+    const std::vector<Frame> skipped = frames(true), all = frames(false);
+    for (std::size_t k = 0; k < views.size(); ++k) {
+        EXPECT_TRUE(skipped[k].image.pixels == all[k].image.pixels) << views[k];
+        EXPECT_TRUE(skipped[k].depth == all[k].depth) << views[k];
+        if (k == 4) {
+            EXPECT_EQ(skipped[k].pixels, 128.0 * 96.0) << "inside: every pixel";
+        } else {
+            EXPECT_LT(skipped[k].pixels, 0.9 * all[k].pixels) << views[k];
+        }
+    }
+    // The reference has the property too, and ignores it.
+    ReferenceRaycaster ref;
+    EXPECT_NE(ref.property("skipEmptyPixels"), nullptr);
+}
+
 // A volume whose size is not a multiple of the brick size ends in partial bricks, which a
 // jump may cross beyond the ray's last sample: 46 voxels end in a brick of 2 (4^3 bricks;
 // of 6 with 8^3). A block of whole bricks (voxels 12-31: 4^3 bricks 3-7, occupied with their
@@ -157,7 +212,7 @@ TEST(EmptySpaceSkipping, PartialBricksAtTheFarEdgeAreCountedOnce) {
     s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.6 1 0.8 0.6 0.05; 1 1 1 1 0.05");
     s.rc->ertThreshold.set(1.0f);  // every ray runs to the far edge
     for (const char* camera : {"eye=-1.3 -1.9 -2.7;center=0 0 0;up=0 1 0;fovy=35",
-                               "eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35"}) {
+                               "eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35;projection=perspective"}) {
         s.eep->camera.fromString(camera);
         auto [off, bricks] = compareSkipping(s, "bricks");
         auto [off1, ends] = compareSkipping(s, "ends");
@@ -188,7 +243,7 @@ TEST(EmptySpaceSkipping, AutoSkipsAtTheEndsOnlyWhereLittleIsEmptyInside) {
     Scene s(shape("sphere", 64));
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.1 0 0 0 0; 0.15 1 0.8 0.6 0.5; 0.5 1 0.8 0.6 0.5; 0.55 0 0 0 0; 1 0 0 0 0");
-    s.eep->camera.fromString("eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35");
+    s.eep->camera.fromString("eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35;projection=perspective");
     const ModeSamples m = compareModes(s);
     EXPECT_GT(m.ends, m.bricks);  // the core's samples
     EXPECT_LT(m.ends, m.off);

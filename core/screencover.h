@@ -1,0 +1,67 @@
+#pragma once
+// Which pixels of an image a ray caster's pass must cover (docs/performance.md, "Pixels
+// without occupied bricks"): llvmpipe runs the whole ray-casting shader, masked, for a SIMD
+// group of pixels whose rays find nothing (an early return is no branch there), so a pass
+// leaves out the pixels whose rays can meet nothing visible. A ScreenCover holds those pixels
+// as rows of bands of kBandHeight pixel rows, each band a list of pixel intervals: llvmpipe
+// shades blocks of 16 x 16 pixels a scissor rectangle covers whole at full speed, and a
+// rectangle cut across them costs its partially covered blocks more than it leaves out.
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace lucent {
+
+/// An axis-aligned box [lo, hi] in the space of the unit box [0,1]^3 (texture space).
+struct TextureBox {
+    glm::vec3 lo{0.0f};
+    glm::vec3 hi{0.0f};
+};
+
+class ScreenCover {
+public:
+    static constexpr int kBandHeight = 16;
+    /// Intervals of a band closer than this merge into one (a scissored draw each).
+    static constexpr int kMergeGap = 16;
+
+    ScreenCover() = default;
+    explicit ScreenCover(glm::ivec2 size);
+
+    glm::ivec2 size() const { return size_; }
+    bool empty() const;
+
+    /// Adds the pixels of the half-open rectangle (x0, y0, x1, y1) (GL's rows, clamped to the
+    /// image).
+    void addRect(const glm::ivec4& rect);
+    /// Adds every pixel whose centre may lie on the projection of one of `boxes` under
+    /// `boxToClip` (a pixel beyond its projected corners' bounds each way, for their
+    /// rounding). False, and nothing added, where a corner of a box lies at or behind the
+    /// eye's plane: the corners' bounds are then no bound of the projection.
+    bool addBoxes(const glm::mat4& boxToClip, const std::vector<TextureBox>& boxes);
+    /// Adds the pixels of `other` (same size).
+    void unite(const ScreenCover& other);
+    /// Keeps only the pixels in the rectangle `rect` (x0, y0, x1, y1).
+    void clip(const glm::ivec4& rect);
+
+    /// The covered pixels as disjoint rectangles (x0, y0, x1, y1): per band its intervals, with
+    /// the rows of the band that anything covers (a superset of the pixels added: intervals
+    /// closer than kMergeGap are one), and bands below each other with the same interval as
+    /// one rectangle.
+    std::vector<glm::ivec4> rects() const;
+    /// The number of pixels of rects().
+    long long pixelCount() const;
+
+private:
+    struct Band {
+        int y0 = 0, y1 = 0;                // the rows covered, [y0, y1); y0 == y1: none
+        std::vector<glm::ivec2> intervals;  // [x0, x1), sorted and merged (normalize)
+    };
+    void add(int x0, int y0, int x1, int y1);
+    void normalize(Band& band) const;
+
+    glm::ivec2 size_{0};
+    std::vector<Band> bands_;
+};
+
+}  // namespace lucent
