@@ -482,7 +482,8 @@ void main() {
     vec4 env = environment(dir);
 #endif
     float rayErtThreshold = hoisted(ertThreshold);
-    // Sample i sits at ray parameter (i + 0.5) / perUnit, at the centre of its step.
+    // Sample i sits at ray parameter (i + 0.5) / perUnit, at the centre of its step (in the
+    // loop: (i + 0.5) times 1 / perUnit).
 #ifdef FIXED_STEP
     // n whole steps of 1 / samplingRate voxels, then a partial one of lastStep voxels.
     float perUnit = lengthVoxels * samplingRate;
@@ -540,9 +541,14 @@ void main() {
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
     BoxRay emptyRay = boxRay(start, dir);  // for the brick jumps in the loop
 #endif
+    // The loop's ray parameters by a multiplication: a division at every sample lay on the
+    // path from one sample's position to the next and cost 6 % of the MRI's Phong frame. The
+    // searches for empty bricks divide: their points lie within rounding of these, which the
+    // bricks' apron covers.
+    float sampleStep = 1.0 / perUnit;
     for (int i = first; i < end; ++i) {
         // Midpoint rule: sample i sits at the centre of its step.
-        float s = (float(i) + 0.5) / perUnit;
+        float s = (float(i) + 0.5) * sampleStep;
         vec3 p = start + dir * s;
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
         // Code in the loop costs llvmpipe on every iteration, taken or not: this test and jump
@@ -560,7 +566,7 @@ void main() {
                 // on with the first sample beyond, on the same sample grid.
                 int last = lastSampleInBrick(boxExit(emptyRay, lo, hi) * perUnit, i, n);
 #if RAY_SPAWN
-                if (!spawned) previous = (float(last) + 0.5) / perUnit;
+                if (!spawned) previous = (float(last) + 0.5) * sampleStep;
 #endif
                 // Only the samples the ray has: a brick at the volume's far edge may reach
                 // beyond its last one.
