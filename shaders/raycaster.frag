@@ -543,8 +543,7 @@ void main() {
 #endif
     // The loop's ray parameters by a multiplication: a division at every sample lay on the
     // path from one sample's position to the next and cost 6 % of the MRI's Phong frame. The
-    // searches for empty bricks divide: their points lie within rounding of these, which the
-    // bricks' apron covers.
+    // searches for empty bricks (lib/emptyspace.glsl) take their points the same way.
     float sampleStep = 1.0 / perUnit;
     for (int i = first; i < end; ++i) {
         // Midpoint rule: sample i sits at the centre of its step.

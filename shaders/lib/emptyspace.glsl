@@ -17,12 +17,16 @@ float emptyBrickSize = 0.0;
 vec3 emptyBrickExtent = vec3(0.0);  // a brick's edges in texture space
 vec3 emptyLastVoxel = vec3(0.0);     // volumeDims - 1
 float emptySubBrickSize = 0.0;       // half a brick's edge, in voxels
+float emptyPerBrick = 0.0;           // 1 / emptyBrickSize, for emptyRegion's multiplications
+float emptyPerSubBrick = 0.0;        // 1 / emptySubBrickSize
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
     emptyBrickSize = hoisted(brickSize);
     emptyBrickExtent = emptyBrickSize / emptyDims;
     emptyLastVoxel = emptyDims - 1.0;
     emptySubBrickSize = 0.5 * emptyBrickSize;
+    emptyPerBrick = 1.0 / emptyBrickSize;
+    emptyPerSubBrick = 1.0 / emptySubBrickSize;
 }
 
 // Whether texture position p lies in empty space, and then a box [lo, hi] (texture space)
@@ -39,11 +43,15 @@ bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
     // the far face (p dims = dims) or a rounding error outside the box, and must count as in
     // the last voxel's brick and sub-brick (a sub-brick past the volume holds no bit).
     vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyLastVoxel);
-    vec3 cell = floor(voxel / emptyBrickSize);
+    // floor(voxel / size) for the integer voxel by a multiplication: with an integer size,
+    // (voxel + 0.5) / size lies at least 0.5 / size from every integer, far more than the
+    // reciprocal's rounding. (Sub-bricks exist for even brick sizes only, so their size is an
+    // integer too; odd bricks have every sub-brick bit set.)
+    vec3 cell = floor((voxel + 0.5) * emptyPerBrick);
     vec2 texel = texelFetch(occupancy, ivec3(cell), 0).rg * 255.0;  // k / 255 * 255 is k again
     float d = texel.r;
     // The sub-brick of p within its brick (0 or 1 per axis).
-    vec3 sub = floor(voxel / emptySubBrickSize) - 2.0 * cell;
+    vec3 sub = floor((voxel + 0.5) * emptyPerSubBrick) - 2.0 * cell;
     int bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
     bool subEmpty = ((int(texel.g + 0.5) >> bit) & 1) == 0;  // rounded, not truncated
     float reach = max(d - 1.0, 0.0);
@@ -66,9 +74,10 @@ int lastSampleInBrick(float leave, int i, int n) {
 // `ray` is boxRay(start, dir).
 int skipEmptyFrontAlong(BoxRay ray, vec3 start, vec3 dir, int n, float perUnit) {
     int first = 0;
+    float sampleStep = 1.0 / perUnit;
     while (first < n) {
         vec3 lo, hi;
-        if (!emptyRegion(start + dir * ((float(first) + 0.5) / perUnit), lo, hi)) break;
+        if (!emptyRegion(start + dir * ((float(first) + 0.5) * sampleStep), lo, hi)) break;
         // Every sample up to where the ray leaves the empty box lies in it.
         first = lastSampleInBrick(boxExit(ray, lo, hi) * perUnit, first, n) + 1;
     }
@@ -87,9 +96,10 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
     BoxRay ray = boxRay(start, dir);  // every jump is along it
     first = skipEmptyFrontAlong(ray, start, dir, n, perUnit);
     end = n;
+    float sampleStep = 1.0 / perUnit;
     while (end > first) {
         vec3 lo, hi;
-        if (!emptyRegion(start + dir * ((float(end - 1) + 0.5) / perUnit), lo, hi)) break;
+        if (!emptyRegion(start + dir * ((float(end - 1) + 0.5) * sampleStep), lo, hi)) break;
         // And every sample from where it enters the empty box.
         float enter = clamp(boxEntry(ray, lo, hi) * perUnit - 0.5, -1.0, float(n));
         end = max(min(int(floor(enter)) + 1, end - 1), first);
