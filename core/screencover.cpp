@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <GL/glew.h>
+
 namespace lucent {
 
 ScreenCover::ScreenCover(glm::ivec2 size)
@@ -61,15 +63,27 @@ void ScreenCover::add(int x0, int y0, int x1, int y1) {
 
 void ScreenCover::addRect(const glm::ivec4& rect) { add(rect[0], rect[1], rect[2], rect[3]); }
 
-bool ScreenCover::addBoxes(const glm::mat4& boxToClip, const std::vector<TextureBox>& boxes) {
+std::optional<float> positionRounding(unsigned format) {
+    switch (format) {
+    case GL_RGBA32F: return 0.5f / float(1 << 23);  // the ulp of [0.5, 1)
+    case GL_RGBA16F: return 0.5f / float(1 << 10);
+    case GL_RGBA16: return 0.5f / 65535.0f;
+    case GL_RGBA8: return 0.5f / 255.0f;
+    default: return std::nullopt;
+    }
+}
+
+bool ScreenCover::addBoxes(const glm::mat4& boxToClip, const std::vector<TextureBox>& boxes,
+                           float grow) {
     // Clip coordinates are affine in the box's: a box's corners are its lo corner's image plus
     // the images of its edges.
     std::vector<glm::ivec4> found;
     found.reserve(boxes.size());
     const glm::vec2 s(size_);
     for (const TextureBox& box : boxes) {
-        const glm::vec4 c0 = boxToClip * glm::vec4(box.lo, 1.0f);
-        const glm::vec3 d = box.hi - box.lo;
+        const glm::vec3 from = box.lo - grow;
+        const glm::vec4 c0 = boxToClip * glm::vec4(from, 1.0f);
+        const glm::vec3 d = box.hi + grow - from;
         const glm::vec4 ex = boxToClip[0] * d.x, ey = boxToClip[1] * d.y, ez = boxToClip[2] * d.z;
         glm::vec2 lo(1e30f), hi(-1e30f);
         for (int i = 0; i < 8; ++i) {

@@ -19,6 +19,11 @@ struct TextureBox {
     glm::vec3 hi{0.0f};
 };
 
+/// How far a texture-space position in [0,1]^3 stored in a texel of `format` may lie from
+/// the one written (half a unit of its last place, for each coordinate); nothing for formats
+/// this does not know.
+std::optional<float> positionRounding(unsigned format);
+
 class ScreenCover {
 public:
     static constexpr int kBandHeight = 16;
@@ -34,11 +39,15 @@ public:
     /// Adds the pixels of the half-open rectangle (x0, y0, x1, y1) (GL's rows, clamped to the
     /// image).
     void addRect(const glm::ivec4& rect);
-    /// Adds every pixel whose centre may lie on the projection of one of `boxes` under
-    /// `boxToClip` (a pixel beyond its projected corners' bounds each way, for their
-    /// rounding). False, and nothing added, where a corner of a box lies at or behind the
-    /// eye's plane: the corners' bounds are then no bound of the projection.
-    bool addBoxes(const glm::mat4& boxToClip, const std::vector<TextureBox>& boxes);
+    /// Adds every pixel whose centre may lie on the projection of one of `boxes`, each grown
+    /// by `grow` on every side, under `boxToClip` (a pixel beyond its projected corners'
+    /// bounds each way, for their rounding). `grow` covers rays that pass within it of a box
+    /// without meeting it: a ray caster's rays run between entry and exit points rounded to
+    /// their texture format (entryPointRounding). False, and nothing added, where a corner
+    /// lies at or behind the eye's plane: the corners' bounds are then no bound of the
+    /// projection.
+    bool addBoxes(const glm::mat4& boxToClip, const std::vector<TextureBox>& boxes,
+                  float grow = 0.0f);
     /// Adds the pixels of `other` (same size).
     void unite(const ScreenCover& other);
     /// Keeps only the pixels in the rectangle `rect` (x0, y0, x1, y1).

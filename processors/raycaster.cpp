@@ -271,10 +271,11 @@ void Raycaster::process(ProcessContext& ctx) {
     // only the rectangle around it; the pixels beyond hold the background and the far depth.
     // A pixel without a ray still runs the whole shader on llvmpipe, masked, with the rest of
     // its SIMD group (an early return is no branch there): 12-19 ms of a 512^2 frame that
-    // looks past the volume. Only the part of the last pass's rectangle that this one leaves
-    // out is cleared (a whole clear of the target costs llvmpipe about 1 ms), everything once
-    // where the target or the background is new. The box's own faces would leave out more
-    // pixels, but llvmpipe rasterizes them at a higher cost than it saves (+25 % on the MRI).
+    // looks past the volume. Without a cover (below), only the part of the last pass's
+    // pixels that this one leaves out is cleared (a whole clear of the target costs llvmpipe
+    // about 1 ms), everything once where the target or the background is new. The box's own
+    // faces would leave out more pixels, but llvmpipe rasterizes them at a higher cost than
+    // it saves (+25 % on the MRI).
     const glm::ivec4 whole(0, 0, in.size.x, in.size.y);
     const std::optional<glm::ivec4> rect =
         in.entry->boxToClip() ? boxPixelRect(*in.entry->boxToClip(), in.size) : std::nullopt;
@@ -287,9 +288,13 @@ void Raycaster::process(ProcessContext& ctx) {
     // than cleared: llvmpipe's scissored clears are drawn quads, one per piece.
     ScreenCover cover(in.size);
     bool tight = false;
+    // The rays run between entry and exit points rounded to their texels: each end, and so
+    // every sample between them, lies within sqrt(3) times the rounding of the pixel's exact
+    // ray. The boxes grow by 4 times it, so that no ray that passes them so near is left out.
+    const std::optional<float> rounding = positionRounding(in.entry->colorFormat());
     if (rect) {
-        tight = skipEmptyPixels.get() && skipping() && occupancy_.coverReady() &&
-                cover.addBoxes(*in.entry->boxToClip(), occupancy_.cover());
+        tight = skipEmptyPixels.get() && skipping() && occupancy_.coverReady() && rounding &&
+                cover.addBoxes(*in.entry->boxToClip(), occupancy_.cover(), 4.0f * *rounding);
         if (!tight) cover.addRect(*rect);
         cover.clip(*rect);
     } else {

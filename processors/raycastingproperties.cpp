@@ -110,7 +110,8 @@ RaycastingProperties::RaycastingProperties(Role role, bool gpu)
                      emptySpaceModeOptions(), "auto", program(gpu)),
       skipEmptyPixels("skipEmptyPixels", "Skip empty pixels",
                       gpu ? "With empty-space skipping: leave the pixels whose rays meet no "
-                            "occupied brick out of the pass (the image does not change)"
+                            "occupied brick out of the Raycaster's pass (the image does not "
+                            "change; the RayTracer ignores it)"
                           : "Ignored (the reference samples every pixel)",
                       true, parameters),
       countSamples("countSamples", "Count samples",

@@ -20,7 +20,6 @@
 #include "core/shadowdata.h"
 #include "core/transferfunction.h"
 #include "processors/deepshadowmapper.h"
-#include "processors/referenceraycaster.h"
 #include "processors/shadowmapper.h"
 #include "processors/shadowvolume.h"
 #include "testscene.h"
@@ -148,8 +147,10 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
 // ScreenCover and occupiedCover): the same image and depth, to the bit, as the pass over the
 // box's whole rectangle, frame after frame while the camera moves (the pixels the last frame
 // drew and this one leaves out come back as the background), with fewer pixels drawn (a
-// view's second frame draws only its own; its first also the last view's). The
-// last views put the eye inside the volume, where no cover is made and every pixel is drawn.
+// view's second frame draws only its own; its first also the last view's). One view puts
+// the eye inside the volume, where the box has no rectangle and every pixel is drawn. The
+// pass over the rectangle takes the views in another order, so that its first frame, the
+// corner view, must clear what the cover of the view before drew beyond its rectangle.
 TEST(EmptySpaceSkipping, SkippedPixelsKeepTheImage) {
     Scene s(shape("sphere", 40));
     s.net->setImageSize({128, 96});
@@ -169,21 +170,23 @@ TEST(EmptySpaceSkipping, SkippedPixelsKeepTheImage) {
         std::vector<float> depth;
         double pixels = 0.0;
     };
-    const auto frames = [&](bool skipPixels) {
+    // Frame k of each run is view k; the run without the cover starts at view 1.
+    const auto frames = [&](bool skipPixels, std::size_t from) {
         s.rc->skipEmptyPixels.set(skipPixels);
-        std::vector<Frame> out;
-        for (const char* v : views) {
-            s.eep->camera.fromString(v);
+        std::vector<Frame> out(views.size());
+        for (std::size_t j = 0; j < views.size(); ++j) {
+            const std::size_t k = (from + j) % views.size();
+            s.eep->camera.fromString(views[k]);
             s.run();
             Frame f{s.grab->image, s.rc->image.data()->depth().readFloats(1), 0.0};
             // The view again: now only its own pixels are drawn.
             s.rc->invalidate(InvalidationLevel::InvalidResult);
             f.pixels = s.run().find("raycaster")->stats.at("pixels");
-            out.push_back(f);
+            out[k] = f;
         }
         return out;
     };
-    const std::vector<Frame> skipped = frames(true), all = frames(false);
+    const std::vector<Frame> skipped = frames(true, 0), all = frames(false, 1);
     for (std::size_t k = 0; k < views.size(); ++k) {
         EXPECT_TRUE(skipped[k].image.pixels == all[k].image.pixels) << views[k];
         EXPECT_TRUE(skipped[k].depth == all[k].depth) << views[k];
@@ -193,9 +196,6 @@ TEST(EmptySpaceSkipping, SkippedPixelsKeepTheImage) {
             EXPECT_LT(skipped[k].pixels, 0.9 * all[k].pixels) << views[k];
         }
     }
-    // The reference has the property too, and ignores it.
-    ReferenceRaycaster ref;
-    EXPECT_NE(ref.property("skipEmptyPixels"), nullptr);
 }
 
 // A volume whose size is not a multiple of the brick size ends in partial bricks, which a

@@ -121,6 +121,40 @@ TEST(ScreenCover, BoxesCoverEveryPixelWhoseRayMeetsThem) {
     }
 }
 
+// Rays that pass a box within `grow` are covered too: a ray caster's rays run between entry
+// and exit points rounded to their texels, off the pixel's exact ray. Seen from close up, a
+// ray that passes a little beside the box misses it by more than the pixel of margin and is
+// covered only with the box grown.
+TEST(ScreenCover, GrownBoxesCoverTheRaysThatPassNear) {
+    const glm::ivec2 size(64, 64);
+    const glm::vec3 eye(0.5f, 0.5f, 0.75f);  // 0.15 in front of the box's face at z = 0.6
+    const glm::mat4 m = boxToClip(eye, 40.0f, size);
+    // A pixel there is 0.0017 wide, the margin of a pixel less than the growth.
+    const TextureBox box{glm::vec3(0.47f, 0.48f, 0.5f), glm::vec3(0.52f, 0.53f, 0.6f)};
+    const float grow = 4e-3f;
+    ScreenCover tight(size), grown(size);
+    ASSERT_TRUE(tight.addBoxes(m, {box}));
+    ASSERT_TRUE(grown.addBoxes(m, {box}, grow));
+    const glm::dmat4 inv = glm::inverse(glm::dmat4(m));
+    const TextureBox near{box.lo - grow, box.hi + grow};
+    int missedByTight = 0;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            const glm::dvec2 ndc = (glm::dvec2(x, y) + 0.5) / glm::dvec2(size) * 2.0 - 1.0;
+            glm::dvec4 n = inv * glm::dvec4(ndc, -1.0, 1.0), f = inv * glm::dvec4(ndc, 1.0, 1.0);
+            const glm::dvec3 o = glm::dvec3(n) / n.w, d = glm::dvec3(f) / f.w - o;
+            if (!hits(o, d, near)) continue;
+            EXPECT_TRUE(inRects(grown.rects(), x, y)) << "pixel " << x << ", " << y;
+            missedByTight += !inRects(tight.rects(), x, y);
+        }
+    EXPECT_GT(missedByTight, 0) << "the grown box covers nothing the box does not: it tests nothing";
+    // The rounding of the entry points' formats: half a unit of the last place in [0.5, 1).
+    EXPECT_FLOAT_EQ(*positionRounding(0x805B /* GL_RGBA16 */), 0.5f / 65535.0f);
+    EXPECT_FLOAT_EQ(*positionRounding(0x881A /* GL_RGBA16F */), 0.5f / 1024.0f);
+    EXPECT_FLOAT_EQ(*positionRounding(0x8814 /* GL_RGBA32F */), 0.5f / 8388608.0f);
+    EXPECT_FALSE(positionRounding(0x8229 /* GL_R8 */).has_value());
+}
+
 // A box corner at or behind the eye's plane: the corners' bounds bound nothing, so no cover
 // (the Raycaster then draws boxPixelRect's rectangle, or everything).
 TEST(ScreenCover, NoCoverWhereABoxReachesBehindTheEye) {
