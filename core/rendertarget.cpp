@@ -1,5 +1,7 @@
 #include "core/rendertarget.h"
 
+#include "core/screencover.h"
+
 #include <algorithm>
 
 #include "core/error.h"
@@ -73,21 +75,7 @@ Image RenderTarget::readImage(int i) const {
 }
 
 std::optional<glm::ivec4> boxPixelRect(const glm::mat4& boxToClip, glm::ivec2 size) {
-    glm::vec2 lo(1e30f), hi(-1e30f);
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec4 c = boxToClip * glm::vec4(float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1), 1.0f);
-        if (!(c.w > 1e-6f)) return std::nullopt;
-        const glm::vec2 ndc = glm::vec2(c) / c.w;
-        lo = glm::min(lo, ndc);
-        hi = glm::max(hi, ndc);
-    }
-    // NDC [-1, 1] to pixels; a pixel more each way for the rounding of the corners.
-    const glm::vec2 s(size);
-    const glm::vec2 a = glm::floor((lo * 0.5f + 0.5f) * s) - 1.0f;
-    const glm::vec2 b = glm::ceil((hi * 0.5f + 0.5f) * s) + 1.0f;
-    const glm::ivec2 x0 = glm::ivec2(glm::clamp(a, glm::vec2(0.0f), s));
-    const glm::ivec2 x1 = glm::ivec2(glm::clamp(b, glm::vec2(0.0f), s));
-    return glm::ivec4(x0, glm::max(x1, x0));
+    return projectedPixelBounds(boxToClip, {glm::vec3(0.0f), glm::vec3(1.0f)}, size);
 }
 
 void clearOutside(const RenderTarget& target, const glm::vec4& c, const glm::ivec4& dirty,

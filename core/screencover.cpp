@@ -73,34 +73,48 @@ std::optional<float> positionRounding(unsigned format) {
     }
 }
 
+std::optional<glm::ivec4> projectedPixelBounds(const glm::mat4& boxToClip, const TextureBox& box,
+                                               glm::ivec2 size) {
+    // Clip coordinates are affine in the box's: its corners are its lo corner's image plus
+    // the images of its edges (4 additions a corner instead of a matrix product).
+    const glm::vec4 c0 = boxToClip * glm::vec4(box.lo, 1.0f);
+    const glm::vec3 d = box.hi - box.lo;
+    const glm::vec4 ex = boxToClip[0] * d.x, ey = boxToClip[1] * d.y, ez = boxToClip[2] * d.z;
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (int i = 0; i < 8; ++i) {
+        glm::vec4 c = c0;
+        if (i & 1) c += ex;
+        if (i & 2) c += ey;
+        if (i & 4) c += ez;
+        if (!(c.w > 1e-6f)) return std::nullopt;  // NaN too
+        const glm::vec2 ndc = glm::vec2(c) / c.w;
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+    }
+    // NDC [-1, 1] to pixels, a pixel more each way. Clamped before the conversion: a box
+    // almost in the eye's plane projects far beyond the image.
+    const glm::vec2 s(size);
+    const glm::vec2 a = glm::clamp(glm::floor((lo * 0.5f + 0.5f) * s) - 1.0f, glm::vec2(0.0f), s);
+    const glm::vec2 b = glm::clamp(glm::ceil((hi * 0.5f + 0.5f) * s) + 1.0f, glm::vec2(0.0f), s);
+    const glm::ivec2 x0(a), x1(b);
+    return glm::ivec4(x0, glm::max(x1, x0));
+}
+
+long long pixelCount(const std::vector<glm::ivec4>& rects) {
+    long long n = 0;
+    for (const glm::ivec4& r : rects) n += (long long)(r[2] - r[0]) * (r[3] - r[1]);
+    return n;
+}
+
 bool ScreenCover::addBoxes(const glm::mat4& boxToClip, const std::vector<TextureBox>& boxes,
                            float grow) {
-    // Clip coordinates are affine in the box's: a box's corners are its lo corner's image plus
-    // the images of its edges.
     std::vector<glm::ivec4> found;
     found.reserve(boxes.size());
-    const glm::vec2 s(size_);
     for (const TextureBox& box : boxes) {
-        const glm::vec3 from = box.lo - grow;
-        const glm::vec4 c0 = boxToClip * glm::vec4(from, 1.0f);
-        const glm::vec3 d = box.hi + grow - from;
-        const glm::vec4 ex = boxToClip[0] * d.x, ey = boxToClip[1] * d.y, ez = boxToClip[2] * d.z;
-        glm::vec2 lo(1e30f), hi(-1e30f);
-        for (int i = 0; i < 8; ++i) {
-            glm::vec4 c = c0;
-            if (i & 1) c += ex;
-            if (i & 2) c += ey;
-            if (i & 4) c += ez;
-            if (!(c.w > 1e-6f)) return false;  // NaN too
-            const glm::vec2 ndc = glm::vec2(c) / c.w;
-            lo = glm::min(lo, ndc);
-            hi = glm::max(hi, ndc);
-        }
-        // As boxPixelRect: NDC to pixels, a pixel more each way. Clamped before the
-        // conversion: a box almost in the eye's plane projects far beyond the image.
-        const glm::vec2 a = glm::clamp(glm::floor((lo * 0.5f + 0.5f) * s) - 1.0f, glm::vec2(0.0f), s);
-        const glm::vec2 b = glm::clamp(glm::ceil((hi * 0.5f + 0.5f) * s) + 1.0f, glm::vec2(0.0f), s);
-        found.emplace_back(int(a.x), int(a.y), int(b.x), int(b.y));
+        const std::optional<glm::ivec4> r =
+            projectedPixelBounds(boxToClip, {box.lo - grow, box.hi + grow}, size_);
+        if (!r) return false;
+        found.push_back(*r);
     }
     for (const glm::ivec4& r : found) addRect(r);
     return true;
@@ -159,10 +173,6 @@ std::vector<glm::ivec4> ScreenCover::rects() const {
     return out;
 }
 
-long long ScreenCover::pixelCount() const {
-    long long n = 0;
-    for (const glm::ivec4& r : rects()) n += (long long)(r[2] - r[0]) * (r[3] - r[1]);
-    return n;
-}
+long long ScreenCover::pixelCount() const { return lucent::pixelCount(rects()); }
 
 }  // namespace lucent

@@ -1,6 +1,6 @@
 #pragma once
 // Which pixels of an image a ray caster's pass must cover (docs/performance.md, "Pixels
-// without occupied bricks"): llvmpipe runs the whole ray-casting shader, masked, for a SIMD
+// whose rays meet no occupied brick"): llvmpipe runs the whole ray-casting shader, masked, for a SIMD
 // group of pixels whose rays find nothing (an early return is no branch there), so a pass
 // leaves out the pixels whose rays can meet nothing visible. A ScreenCover holds those pixels
 // as rows of bands of kBandHeight pixel rows, each band a list of pixel intervals: llvmpipe
@@ -24,6 +24,18 @@ struct TextureBox {
 /// this does not know.
 std::optional<float> positionRounding(unsigned format);
 
+/// The pixels (x0, y0, x1, y1, half-open, GL's rows) of an image of `size` that hold every
+/// pixel centre on the projection of `box` under `boxToClip`: the bounds of its projected
+/// corners, a pixel wider on each side for their rounding, clamped to the image (x1 >= x0,
+/// y1 >= y0). Nothing where a corner lies at or behind the eye's plane (w <= 1e-6, or NaN):
+/// the corners' bounds are then no bound of the projection. boxPixelRect and
+/// ScreenCover::addBoxes both go through here.
+std::optional<glm::ivec4> projectedPixelBounds(const glm::mat4& boxToClip, const TextureBox& box,
+                                               glm::ivec2 size);
+
+/// The pixels of disjoint rectangles (x0, y0, x1, y1).
+long long pixelCount(const std::vector<glm::ivec4>& rects);
+
 class ScreenCover {
 public:
     static constexpr int kBandHeight = 16;
@@ -43,7 +55,7 @@ public:
     /// by `grow` on every side, under `boxToClip` (a pixel beyond its projected corners'
     /// bounds each way, for their rounding). `grow` covers rays that pass within it of a box
     /// without meeting it: a ray caster's rays run between entry and exit points rounded to
-    /// their texture format (entryPointRounding). False, and nothing added, where a corner
+    /// their texture format (positionRounding). False, and nothing added, where a corner
     /// lies at or behind the eye's plane: the corners' bounds are then no bound of the
     /// projection.
     bool addBoxes(const glm::mat4& boxToClip, const std::vector<TextureBox>& boxes,

@@ -313,7 +313,7 @@ void Raycaster::process(ProcessContext& ctx) {
     }
     written_ = cover;
     const std::vector<glm::ivec4> rects = drawn.rects();
-    ctx.stats["pixels"] = double(drawn.pixelCount());
+    ctx.stats["pixels"] = double(pixelCount(rects));
     drawDepthWritingPass(*target_, *program, *empty_, rects);
     readSampleCounter(ctx);
     reportSkipping(ctx, skipsEndsOnly());

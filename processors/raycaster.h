@@ -67,6 +67,9 @@ namespace lucent {
 ///                 bricks), or ends where at most kEndsOnlyInteriorEmpty (core/emptyspace.h)
 ///                 of the occupied part is empty (interiorEmptyFraction), else bricks
 ///                 (auto, default). Shadow rays follow the same mode.
+///   skipEmptyPixels  with emptySpaceSkipping, the pass covers only the pixels whose rays
+///                 can meet an occupied brick (core/screencover.h, occupiedCover; default
+///                 on; the image does not change); statistic "pixels": the pixels covered.
 ///   countSamples  count the volume samples taken (one atomic add per ray) and report them
 ///                 as the "samples" statistic, for samples-per-second figures; off by
 ///                 default, and compiled out when off.

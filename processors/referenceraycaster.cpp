@@ -37,9 +37,8 @@ ReferenceRaycaster::ReferenceRaycaster()
              &samplingRate, &referenceRate, &referenceGradient, &ertThreshold, &background, &camera, &shading,
              &ambient, &diffuse, &specular, &lighting, &ka, &kd, &ks, &shininess, &light, &gradient,
              &gradientSource, &shadows, &shadowSamplingRate, &shadowThreshold, &shadowBias,
-             &referenceShadowRate, &emptySpaceSkipping, &emptySpaceMode, &skipEmptyPixels, &countSamples,
-             &threads,
-             &cache})
+             &referenceShadowRate, &emptySpaceSkipping, &emptySpaceMode, &skipEmptyPixels,
+             &countSamples, &threads, &cache})
         addProperty(*p);
     for (Property* p : rt.all()) addProperty(*p);
     referenceRate.setQualityKnob();

@@ -317,10 +317,7 @@ TEST(AnisotropicRaycasterTest, ZeroGradientsShadeAmbientOnlyWithoutNaN) {
 // blend = 0 is the built-in Raycaster's Blinn-Phong image, with the same properties, on a
 // curved surface under a point light with attenuation and a perspective camera.
 TEST(AnisotropicRaycasterTest, BlendZeroEqualsTheRaycasterWithPhong) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("torus");
-    src->size.set(48);
-    AnisotropicScene s(std::move(src));
+    AnisotropicScene s(generatedVolume("torus", 48));
     s.net->setImageSize({64, 64});
     s.eep->camera.fromString("eye=1.5 -3.5 2.5;center=0 0 0;up=0 0 1;fovy=35");
     s.tf->keys.fromString("0 0 0 0 0; 0.45 0 0 0 0; 0.55 0.9 0.6 0.3 0.7; 1 1 0.8 0.5 1");

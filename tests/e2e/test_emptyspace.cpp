@@ -27,13 +27,6 @@
 namespace lucent::test {
 namespace {
 
-std::unique_ptr<VolumeSource> shape(const char* name, int size) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set(name);
-    src->size.set(size);
-    return src;
-}
-
 /// A 46^3 binary volume, opaque (255) on voxels 12-31 along every axis: a block whose faces
 /// lie on faces of 4^3 bricks (bricks 3-7), in a volume that ends in a partial brick.
 std::shared_ptr<Volume> blockOnBrickFaces() {
@@ -88,7 +81,7 @@ ModeSamples compareModes(Scene& s) {
 // A torus in mostly empty space, Phong with shadow rays: the same image, and far fewer
 // samples (measured: a third).
 TEST(EmptySpaceSkipping, SameImageFewerSamples) {
-    Scene s(shape("torus", 48));
+    Scene s(generatedVolume("torus", 48));
     s.net->setImageSize({64, 64});
     s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.6 1 0.7 0.4 0.6; 1 1 1 1 0.9");
     s.eep->camera.fromString("eye=1.2 2.2 3;center=0 0 0;up=0 1 0;fovy=35");
@@ -116,7 +109,7 @@ TEST(EmptySpaceSkipping, SameImageFewerSamples) {
 // A compact object (a sphere) seen from inside and outside the volume, perspective and
 // orthographic: skipping at the ends only jumps the air on both sides, the same pixels.
 TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
-    Scene s(shape("sphere", 40));
+    Scene s(generatedVolume("sphere", 40));
     s.net->setImageSize({48, 48});
     // Visible from the value 0.6 on (radius 0.27): the corner bricks are empty.
     s.tf->keys.fromString("0 0 0 0 0; 0.6 0 0 0 0; 0.8 1 0.6 0.3 0.5; 1 1 1 1 0.9");
@@ -152,7 +145,7 @@ TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
 // pass over the rectangle takes the views in another order, so that its first frame, the
 // corner view, must clear what the cover of the view before drew beyond its rectangle.
 TEST(EmptySpaceSkipping, SkippedPixelsKeepTheImage) {
-    Scene s(shape("sphere", 40));
+    Scene s(generatedVolume("sphere", 40));
     s.net->setImageSize({128, 96});
     // Visible from the value 0.6 on (radius 0.27 of the box): the box's corners are empty.
     s.tf->keys.fromString("0 0 0 0 0; 0.6 0 0 0 0; 0.8 1 0.6 0.3 0.5; 1 1 1 1 0.9");
@@ -224,7 +217,7 @@ TEST(EmptySpaceSkipping, PartialBricksAtTheFarEdgeAreCountedOnce) {
 // The Cornell box is empty inside its walls: skipping at the ends only would sample that
 // air, so auto skips at every brick. Both keep the pixels.
 TEST(EmptySpaceSkipping, AutoSkipsEveryBrickWhereTheInsideIsEmpty) {
-    Scene s(shape("cornell", 48));
+    Scene s(generatedVolume("cornell", 48));
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.2 0 0 0 0; 0.25 1 0.2 0.2 0.6; 1 0.9 0.9 0.9 0.8");
     // Through the right wall: the air inside lies between it and the sphere or left wall.
@@ -240,7 +233,7 @@ TEST(EmptySpaceSkipping, AutoSkipsEveryBrickWhereTheInsideIsEmpty) {
 // kEndsOnlyInteriorEmpty (0.2, where the MRI's frames crossed over: performance.md), so auto
 // skips at the ends only and samples the core, with the same pixels.
 TEST(EmptySpaceSkipping, AutoSkipsAtTheEndsOnlyWhereLittleIsEmptyInside) {
-    Scene s(shape("sphere", 64));
+    Scene s(generatedVolume("sphere", 64));
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.1 0 0 0 0; 0.15 1 0.8 0.6 0.5; 0.5 1 0.8 0.6 0.5; 0.55 0 0 0 0; 1 0 0 0 0");
     s.eep->camera.fromString("eye=1.3 1.9 2.7;center=0 0 0;up=0 1 0;fovy=35;projection=perspective");
@@ -257,7 +250,7 @@ TEST(EmptySpaceSkipping, AutoSkipsAtTheEndsOnlyWhereLittleIsEmptyInside) {
 // The ray tracer's iso hit may lie where the transfer function is transparent: bricks that
 // reach the iso value are kept, and the image does not change.
 TEST(EmptySpaceSkipping, KeepsTheRayTracersIsoSurface) {
-    Scene s(shape("sphere", 64));  // its ramp spans 26 voxels: bricks between 0.5 and 0.9
+    Scene s(generatedVolume("sphere", 64));  // its ramp spans 26 voxels: bricks between 0.5 and 0.9
     RayTracer& rt = s.useRayTracer();
     s.net->setImageSize({48, 48});
     // Transparent glass between s = 0.5 and 1, seen only through its refraction.
@@ -294,7 +287,7 @@ TEST(EmptySpaceSkipping, LightCachesAreTheSameTexels) {
     ShaderManager shaders;
     {
         Network net;
-        Processor& src = net.addProcessor(shape("torus", 48), "source");
+        Processor& src = net.addProcessor(generatedVolume("torus", 48), "source");
         auto& tf = add<TransferFunctionSource>(net, "tf");
         tf.keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.6 1 0.7 0.4 0.6; 1 1 1 1 0.9");
         auto& mapper = add<ShadowMapper>(net, "mapper");
@@ -354,7 +347,7 @@ TEST(EmptySpaceSkipping, DeepShadowMapsAreTheSamePoints) {
         Network net;
         std::unique_ptr<Processor> made;
         if (volume == 0) {
-            made = shape("torus", 48);
+            made = generatedVolume("torus", 48);
         } else {
             auto feed = std::make_unique<VolumeFeed>();
             feed->volume = block;

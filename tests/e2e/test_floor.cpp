@@ -11,13 +11,6 @@
 namespace lucent::test {
 namespace {
 
-std::unique_ptr<VolumeSource> torus() {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("torus");
-    src->size.set(32);
-    return src;
-}
-
 void configure(Scene& s) {
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.4 0 0 0 0; 0.6 1 0.7 0.4 0.6; 1 1 1 1 0.9");
@@ -35,13 +28,13 @@ double samples(Scene& s) {
 }  // namespace
 
 TEST(FloorShader, RendersTheVolumeAndCountsItsSamples) {
-    Scene lucent(torus());
+    Scene lucent(generatedVolume("torus", 32));
     configure(lucent);
     const double own = samples(lucent);
     std::unique_ptr<Scene> made;
     {
         ScopedEnv path("LUCENT_SHADER_PATH", LUCENT_SOURCE_DIR "/tests/bench/floor");
-        made = std::make_unique<Scene>(torus());  // its ShaderManager reads the path now
+        made = std::make_unique<Scene>(generatedVolume("torus", 32));  // its ShaderManager reads the path now
     }
     Scene& floor = *made;
     configure(floor);

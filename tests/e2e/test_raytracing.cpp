@@ -19,13 +19,6 @@ constexpr const char* kLight =
     "type=point;position=2 3 3;ambient=0.3 0.3 0.3;diffuse=0.8 0.8 0.8;specular=0.4 0.4 0.4;"
     "attenuation=1 0 0";
 
-std::unique_ptr<VolumeSource> shape(const char* name, int size) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set(name);
-    src->size.set(size);
-    return src;
-}
-
 void phong(Raycaster& rc) {
     rc.shading.set("phong");
     rc.ks.set(0.4f);
@@ -50,7 +43,7 @@ struct RaycasterAndTracer {
     Scene plain;
     Scene traced;
     explicit RaycasterAndTracer(const char* name)
-        : plain(shape(name, 32)), traced(shape(name, 32)) {
+        : plain(generatedVolume(name, 32)), traced(generatedVolume(name, 32)) {
         traced.useRayTracer();
         for (Scene* s : {&plain, &traced}) {
             s->net->setImageSize({64, 64});
@@ -93,7 +86,7 @@ public:
 // RayTracer would shade a sample with a NaN view vector.
 TEST(RayTracer, GrazingRaysWithEntryAtExitShowTheBackground) {
     for (bool traced : {false, true}) {
-        Scene s(shape("sphere", 32));
+        Scene s(generatedVolume("sphere", 32));
         if (traced) s.useRayTracer();
         s.net->setImageSize({16, 16});
         s.tf->keys.fromString(kSphereTF);
@@ -211,7 +204,7 @@ TEST(RayTracer, IndexRegionsAreCheckedWithTheirPlace) {
 // reference's converged hits and analytic normals. Measured RMSE 1.3e-3 and 1.7e-3 (max
 // 0.014 and 0.056, at the silhouette where a reflected ray grazes the surface); bound 5e-3.
 TEST(RayTracer, MirrorSphereMatchesTheReference) {
-    SideBySide s(shape("sphere", 32), true);
+    SideBySide s(generatedVolume("sphere", 32), true);
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString(kSphereTF);
     s.eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");
@@ -234,7 +227,7 @@ TEST(RayTracer, MirrorSphereMatchesTheReference) {
 // normals turn fast at the sphere's rim: a few rays take another path, but the
 // image agrees to measured RMSE 0.012 (max 0.35); bound 0.03.
 TEST(RayTracer, GlassSphereMatchesTheReference) {
-    SideBySide s(shape("glass-cornell", 48), true);
+    SideBySide s(generatedVolume("glass-cornell", 48), true);
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString(
         "0 1 0.25 0.2 0.5; 0.15 1 0.25 0.2 0.5; 0.2 0.25 1 0.3 0.5; 0.3 0.25 1 0.3 0.5; "

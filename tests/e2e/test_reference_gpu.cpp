@@ -101,10 +101,7 @@ TEST(ReferenceGpu, ConstantMediumMatchesTheGpu) {
 // texel). Measured RMSE 3e-4 (max 4e-3); bound 1e-3, a quarter of one 8-bit level (the
 // issue's golden bound is 1/255).
 TEST(ReferenceGpu, ProceduralSphereMatchesTheGpu) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("sphere");
-    src->size.set(32);
-    SideBySide s(std::move(src));
+    SideBySide s(generatedVolume("sphere", 32));
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString("0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.3; 0.7 0.2 0.4 1 0.6; 1 1 1 1 0.9");
     s.eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");

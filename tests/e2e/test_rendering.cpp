@@ -20,12 +20,7 @@ namespace {
 
 /// A 24^3 sphere, and a transfer function that shows its shell: the rectangle-pass tests'
 /// scene.
-std::unique_ptr<VolumeSource> smallSphere() {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("sphere");
-    src->size.set(24);
-    return src;
-}
+std::unique_ptr<VolumeSource> smallSphere() { return generatedVolume("sphere", 24); }
 constexpr const char* kSphereShellTF = "0 0 0 0 0; 0.3 0 0 0 0; 0.5 1 0.6 0.2 0.5; 1 1 1 1 0.9";
 
 }  // namespace
@@ -267,10 +262,7 @@ TEST(RaycasterTest, CameraInsideTheVolumeStartsRaysAtTheEye) {
 }
 
 TEST(RaycasterTest, ChangingOnlyTheCameraRerunsOnlyWhatDependsOnIt) {
-    auto src = std::make_unique<VolumeSource>();
-    src->generator.set("sphere");
-    src->size.set(16);
-    Scene s(std::move(src));
+    Scene s(generatedVolume("sphere", 16));
     s.net->setImageSize({32, 32});
     s.run();
     Camera c = s.eep->camera.get();

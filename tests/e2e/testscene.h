@@ -20,6 +20,14 @@
 
 namespace lucent::test {
 
+/// A VolumeSource of one of its generators (`sphere`, `torus`, `cornell`, ...) at size^3.
+inline std::unique_ptr<VolumeSource> generatedVolume(const char* name, int size) {
+    auto src = std::make_unique<VolumeSource>();
+    src->generator.set(name);
+    src->size.set(size);
+    return src;
+}
+
 /// Feeds a volume made in the test.
 class VolumeFeed : public Processor {
     LUCENT_PROCESSOR(VolumeFeed, "VolumeFeed", "Test", "a given volume")
