@@ -151,6 +151,60 @@ std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupie
     return distance;
 }
 
+std::vector<std::uint8_t> octantDistances(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks) {
+    const std::size_t count = brickCount(bricks);
+    if (occupied.size() != count)
+        throw Error("octantDistances: " + std::to_string(occupied.size()) + " bricks for a grid of " +
+                    formatSize(bricks));
+    std::vector<std::uint8_t> texels(8 * count, 0);
+    // The texel byte of brick (x, y, z) for the octant of signs (sx, sy, sz), 1 for minus.
+    const auto at = [&](int x, int y, int z, int sx, int sy, int sz) -> std::uint8_t& {
+        return texels[8 * brickIndex(bricks, x, y, z) + std::size_t(4 * sx + sy + 2 * sz)];
+    };
+    for (int octant = 0; octant < 8; ++octant) {
+        const int sx = octant & 1, sy = (octant >> 1) & 1, sz = octant >> 2;
+        const glm::ivec3 step(sx ? -1 : 1, sy ? -1 : 1, sz ? -1 : 1);
+        // The cube of edge d at c is c and the 7 cubes of edge d - 1 at c's neighbours c + j
+        // in the octant (j in {0,1}^3 times the signs, j != 0): d(c) = 1 + min d(c + j) for
+        // an empty c. The sweep runs against the octant, so that the neighbours come first.
+        const auto coordinate = [](int k, int n, int s) { return s < 0 ? k : n - 1 - k; };
+        for (int kz = 0; kz < bricks.z; ++kz)
+            for (int ky = 0; ky < bricks.y; ++ky)
+                for (int kx = 0; kx < bricks.x; ++kx) {
+                    const int x = coordinate(kx, bricks.x, step.x), y = coordinate(ky, bricks.y, step.y),
+                              z = coordinate(kz, bricks.z, step.z);
+                    if (occupied[brickIndex(bricks, x, y, z)] != 0) continue;  // 0 already
+                    int d = 255;
+                    for (int j = 1; j < 8; ++j) {
+                        const int nx = x + (j & 1) * step.x, ny = y + ((j >> 1) & 1) * step.y,
+                                  nz = z + (j >> 2) * step.z;
+                        if (nx < 0 || ny < 0 || nz < 0 || nx >= bricks.x || ny >= bricks.y || nz >= bricks.z)
+                            continue;  // beyond the grid: empty, as far as the cap
+                        d = std::min(d, int(at(nx, ny, nz, sx, sy, sz)) + 1);
+                    }
+                    at(x, y, z, sx, sy, sz) = std::uint8_t(std::min(d, 255));
+                }
+    }
+    return texels;
+}
+
+std::vector<std::uint8_t> octantTexels(const std::vector<std::uint8_t>& distances,
+                                       const std::vector<std::uint8_t>& masks) {
+    if (distances.size() != 8 * masks.size())
+        throw Error("octantTexels: " + std::to_string(distances.size()) + " octant distances for " +
+                    std::to_string(masks.size()) + " bricks");
+    std::vector<std::uint8_t> texels(distances.size());
+    for (std::size_t k = 0; k < masks.size(); ++k) {
+        // Occupied bricks have distance 0 for every octant (and empty ones none).
+        const bool occupied = distances[8 * k] == 0;
+        const std::uint8_t low = masks[k] & 15u, high = std::uint8_t(masks[k] >> 4);
+        for (std::size_t j = 0; j < 8; ++j)
+            texels[8 * k + j] = occupied ? ((j & 2) ? high : low)
+                                         : std::uint8_t(127 + std::min<int>(distances[8 * k + j], 128));
+    }
+    return texels;
+}
+
 std::vector<std::uint8_t> subBrickMasks(const std::vector<std::uint8_t>& subOccupied,
                                         glm::ivec3 subBricks, glm::ivec3 bricks) {
     if (subOccupied.size() != brickCount(subBricks) || (subBricks + 1) / 2 != bricks)
@@ -251,21 +305,25 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
         }
         volume_ = volume;
         texture_.reset();
+        octants_.reset();
     }
     if (texture_ && keys_ == tf.keys() && iso_ == isoValue && margin_ == margin) return;
     keys_ = tf.keys();
     iso_ = isoValue;
     margin_ = margin;
-    const std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
+    occupied_ = brickOccupancy(*ranges_, tf, isoValue, margin);
+    octantsStale_ = true;
+    const std::vector<std::uint8_t>& occupied = occupied_;
     interiorEmpty_ = lucent::interiorEmptyFraction(occupied, ranges_->bricks);
     const std::vector<std::uint8_t> distance = emptyDistance(occupied, ranges_->bricks);
     cover_ = occupiedCover(occupied, ranges_->bricks, ranges_->brickSize, volume->dims());
     coverReady_ = cover_.size() <= kMaxCoverBoxes;
     if (!coverReady_) cover_.clear();
-    std::vector<std::uint8_t> masks(occupied.size(), 0xff);
+    masks_.assign(occupied.size(), 0xff);
     if (subRanges_)
-        masks = subBrickMasks(brickOccupancy(*subRanges_, tf, isoValue, margin), subRanges_->bricks,
-                              ranges_->bricks);
+        masks_ = subBrickMasks(brickOccupancy(*subRanges_, tf, isoValue, margin), subRanges_->bricks,
+                               ranges_->bricks);
+    const std::vector<std::uint8_t>& masks = masks_;
     std::vector<std::uint8_t> texels(2 * occupied.size());
     for (std::size_t k = 0; k < occupied.size(); ++k) {
         texels[2 * k] = distance[k];
@@ -280,6 +338,19 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
     }
 }
 
+void OccupancyCache::updateOctants() {
+    if (!texture_ || (octants_ && !octantsStale_)) return;
+    const std::vector<std::uint8_t> texels = octantTexels(octantDistances(occupied_, ranges_->bricks), masks_);
+    const glm::ivec3 size(2 * ranges_->bricks.x, ranges_->bricks.y, ranges_->bricks.z);
+    if (!octants_) {
+        octants_ = std::make_shared<Texture3D>(size, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        octants_->setFilter(GL_NEAREST, GL_NEAREST);
+    } else {
+        octants_->upload(GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    }
+    octantsStale_ = false;
+}
+
 bool OccupancyCache::skipEndsOnly(const std::string& mode) const {
     if (mode == "auto") return interiorEmpty_ <= kEndsOnlyInteriorEmpty;
     return mode == "ends";
@@ -289,6 +360,7 @@ void OccupancyCache::bind(Program& program) const {
     if (!texture_) return;
     program.setUniform("brickSize", float(ranges_->brickSize));
     texture_->bind(15);
+    if (octants_) octants_->bind(14);
 }
 
 }  // namespace lucent

@@ -53,6 +53,26 @@ std::vector<std::uint8_t> brickOccupancy(const BrickRanges& ranges, const Transf
 /// holds.
 std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
 
+/// Per brick of an occupancy grid and per octant of directions the brick's anisotropic
+/// Chebyshev distance (Deakin and Knackstedt 2020): the edge d of the largest cube of empty
+/// bricks that has the brick in its corner and reaches into that octant from it, 0 for an
+/// occupied brick, capped at 255; bricks beyond the grid count as empty. A ray moving into the
+/// octant stays in the cube until it leaves by one of the cube's far faces, all ahead of it:
+/// in front of an object the cube reaches further than the centred one of emptyDistance.
+/// 8 bytes per brick, at 8 k + 4 sx + sy + 2 sz for brick k (x fastest) and the octant of
+/// signs (sx, sy, sz), 1 for minus: the octant texture's order (octantTexels).
+std::vector<std::uint8_t> octantDistances(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
+
+/// The octant texture that the searches for a ray's ends read (lib/emptyspace.glsl,
+/// emptyOctant): an RGBA8 grid of (2 bricks.x, bricks.y, bricks.z) texels, brick (x, y, z) at
+/// texels 2x (the octants of +x) and 2x + 1 (-x), whose channels are the octants of +y+z,
+/// -y+z, +y-z and -y-z. An empty brick's byte is 127 + its octant distance (capped at 128).
+/// An occupied brick's distances are all 0, so its bytes hold its sub-brick bits instead
+/// (subBrickMasks), in every channel: the low four bits in x and y, the high four in z and w,
+/// each below 16. One fetch gives a ray both.
+std::vector<std::uint8_t> octantTexels(const std::vector<std::uint8_t>& distances,
+                                       const std::vector<std::uint8_t>& masks);
+
 /// Per brick of `bricks` (x fastest) the occupancy of its 2 x 2 x 2 sub-bricks, one bit each
 /// (bit x + 2y + 4z set where occupied; sub-bricks beyond `subBricks`, past the volume's far
 /// edge, stay 0: lib/emptyspace.glsl clamps every point to the last voxel, whose sub-brick
@@ -101,8 +121,14 @@ public:
     /// volume texture holds them).
     void update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
                 double isoValue = -1.0, double margin = 1e-4);
-    /// Binds the occupancy to unit 15 and sets `brickSize`, as lib/emptyspace.glsl reads them.
+    /// Makes the octantDistances texture of the current occupancy too (for rays that search
+    /// for their ends, SKIP_ENDS: lib/emptyspace.glsl), 8 bytes per brick. Only after update;
+    /// kept, and re-made with the occupancy, from then on.
+    void updateOctants();
+    /// Binds the occupancy to unit 15 (the octant distances, where made, to unit 14) and sets
+    /// `brickSize`, as lib/emptyspace.glsl reads them.
     void bind(Program& program) const;
+    bool octantsReady() const { return octants_ != nullptr; }
     bool ready() const { return texture_ != nullptr; }
     /// interiorEmptyFraction of the current occupancy.
     double interiorEmptyFraction() const { return interiorEmpty_; }
@@ -120,6 +146,10 @@ private:
     std::unique_ptr<BrickRanges> ranges_;
     std::unique_ptr<BrickRanges> subRanges_;  // half the brick edge (even brick sizes)
     std::shared_ptr<Texture3D> texture_;
+    std::shared_ptr<Texture3D> octants_;
+    std::vector<std::uint8_t> occupied_;  // brickOccupancy and subBrickMasks, for updateOctants
+    std::vector<std::uint8_t> masks_;
+    bool octantsStale_ = true;             // occupied_ changed since octants_ was made
     std::vector<TFKey> keys_;
     double iso_ = -1.0;
     double margin_ = 0.0;

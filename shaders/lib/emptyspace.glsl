@@ -61,6 +61,58 @@ bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
     return d > 0.0 || subEmpty;
 }
 
+#ifdef SKIP_OCTANTS
+// The bricks' octant distances and sub-brick bits in one RGBA8 texture, two texels per brick
+// along x (OccupancyCache::updateOctants, octantTexels in core/emptyspace.h): the searches
+// for a ray's ends (skipEmptyEnds) read nothing else. One fetch, which llvmpipe inlines for
+// RGBA8 (the RG8 occupancy's is a call), gives a jump both the distance and the sub-bricks.
+layout(binding = 14) uniform sampler3D octantDistance;
+
+// Which texel and channel of a brick a ray reads for the octant its direction points into
+// (ahead) and for the one it comes from (behind: the search from its end). An axis the ray
+// does not move along counts as up: the ray stays in the brick's slab of it either way.
+struct OctantRay {
+    int aheadTexel, behindTexel;       // 0: the octants of +x, 1: of -x
+    vec4 aheadChannel, behindChannel;  // one-hot: +y+z, -y+z, +y-z, -y-z
+    bvec3 aheadUp, behindUp;           // the octants' signs
+};
+
+OctantRay octantRay(vec3 dir) {
+    OctantRay r;
+    r.aheadUp = greaterThanEqual(dir, vec3(0.0));
+    r.behindUp = not(r.aheadUp);
+    r.aheadTexel = r.aheadUp.x ? 0 : 1;
+    r.behindTexel = 1 - r.aheadTexel;
+    int k = (r.aheadUp.y ? 0 : 1) + (r.aheadUp.z ? 0 : 2);
+    r.aheadChannel = vec4(equal(ivec4(0, 1, 2, 3), ivec4(k)));
+    r.behindChannel = vec4(equal(ivec4(0, 1, 2, 3), ivec4(3 - k)));
+    return r;
+}
+
+// emptyRegion by the octant texture: whether p lies in empty space and then a box [lo, hi]
+// around it that is empty, for the octant of signs `up` (read from `texel` and `channel`).
+// A channel holds 127 + d for an empty brick of octant distance d: the cube of d^3 bricks
+// with the brick in its corner, reaching into the octant, is empty. An occupied brick holds
+// its sub-brick bits in every channel (low half in x and y, high half in z and w), below 16.
+bool emptyOctant(vec3 p, int texel, vec4 channel, bvec3 up, out vec3 lo, out vec3 hi) {
+    vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyLastVoxel);  // as emptyRegion
+    vec3 cell = floor((voxel + 0.5) * emptyPerBrick);
+    ivec3 c = ivec3(cell);
+    // k / 255 * 255 is k again, and the one-hot channel adds zeros.
+    vec4 t = texelFetch(octantDistance, ivec3(2 * c.x + texel, c.y, c.z), 0) * 255.0;
+    float d = dot(t, channel) - 127.0;
+    vec3 sub = floor((voxel + 0.5) * emptyPerSubBrick) - 2.0 * cell;
+    int bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
+    int mask = int(t.x + 0.5) | (int(t.z + 0.5) << 4);
+    bool subEmpty = ((mask >> bit) & 1) == 0;
+    vec3 subLo = cell + 0.5 * sub;
+    vec3 cubeLo = mix(cell + 1.0 - d, cell, up);
+    lo = (d > 0.0 ? cubeLo : subLo) * emptyBrickExtent;
+    hi = (d > 0.0 ? cubeLo + d : subLo + 0.5) * emptyBrickExtent;
+    return d > 0.0 || subEmpty;
+}
+#endif
+
 // The last sample inside a brick, for a ray whose sample k sits at k + 0.5 in sample units
 // and leaves the brick at `leave` (same units): at least i, the sample found in the brick, and
 // at most n - 1. Clamped before the conversion to int: a ray almost parallel to a face leaves
@@ -91,12 +143,50 @@ int skipEmptyFront(vec3 start, vec3 dir, int n, float perUnit) {
 // Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / perUnit
 // (perUnit = n where the samples divide the ray evenly) to those from the first to the last
 // sample in an occupied brick (first = end: none): the empty bricks at both ends, jumped over
-// box by box (emptyRegion) from either end of the ray.
+// box by box from either end of the ray.
 void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, out int end) {
     BoxRay ray = boxRay(start, dir);  // every jump is along it
+    float sampleStep = 1.0 / perUnit;
+#ifdef SKIP_OCTANTS
+    // Both searches in one loop, by the octant texture (emptyOctant, the cubes ahead of the
+    // search). Each search is a chain of dependent jumps whose time is latency: two
+    // independent chains in one loop take about the longer one's jumps instead of the sum.
+    // The result is the sequential searches' below: the search from the end never passes an
+    // occupied sample, so the front's bound on it only matters where none is (then both end
+    // at n).
+    OctantRay octants = octantRay(dir);
+    first = 0;
+    end = n;
+    bool front = true, back = true;  // still searching
+    while ((front || back) && first < end) {
+        vec3 frontLo, frontHi, backLo, backHi;
+        bool frontEmpty = emptyOctant(start + dir * ((float(first) + 0.5) * sampleStep),
+                                      octants.aheadTexel, octants.aheadChannel, octants.aheadUp,
+                                      frontLo, frontHi);
+        bool backEmpty = emptyOctant(start + dir * ((float(end - 1) + 0.5) * sampleStep),
+                                     octants.behindTexel, octants.behindChannel, octants.behindUp,
+                                     backLo, backHi);
+        int before = first;
+        if (front) {
+            if (frontEmpty) first = lastSampleInBrick(boxExit(ray, frontLo, frontHi) * perUnit, first, n) + 1;
+            else front = false;
+        }
+        if (back) {
+            if (backEmpty) {
+                float enter = clamp(boxEntry(ray, backLo, backHi) * perUnit - 0.5, -1.0, float(n));
+                end = max(min(int(floor(enter)) + 1, end - 1), before);
+            } else {
+                back = false;
+            }
+        }
+    }
+    if (first >= end) {  // no occupied sample: as the front search alone finds it
+        first = n;
+        end = n;
+    }
+#else
     first = skipEmptyFrontAlong(ray, start, dir, n, perUnit);
     end = n;
-    float sampleStep = 1.0 / perUnit;
     while (end > first) {
         vec3 lo, hi;
         if (!emptyRegion(start + dir * ((float(end - 1) + 0.5) * sampleStep), lo, hi)) break;
@@ -104,4 +194,5 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
         float enter = clamp(boxEntry(ray, lo, hi) * perUnit - 0.5, -1.0, float(n));
         end = max(min(int(floor(enter)) + 1, end - 1), first);
     }
+#endif
 }

@@ -652,4 +652,65 @@ TEST(EmptySpaceSkipping, EmptyDistanceIsTheChebyshevDistanceToTheNearestOccupied
     EXPECT_THROW(emptyDistance({1, 0}, {2, 2, 1}), Error);
 }
 
+// Each empty brick holds per octant the edge of the largest cube of empty bricks that has it
+// in its corner and reaches into the octant (bricks beyond the grid empty), capped at 255:
+// brute force on a grid with a few occupied bricks, every brick and every octant.
+TEST(EmptySpaceSkipping, OctantDistanceIsTheLargestEmptyCubeInTheOctant) {
+    const glm::ivec3 g(9, 7, 6);
+    std::vector<std::uint8_t> occupied(std::size_t(g.x * g.y * g.z), 0);
+    auto at = [&](int x, int y, int z) { return (std::size_t(z) * g.y + y) * g.x + x; };
+    occupied[at(1, 1, 1)] = 1;
+    occupied[at(7, 5, 3)] = 1;
+    occupied[at(4, 0, 5)] = 1;
+    occupied[at(2, 6, 0)] = 1;
+    auto occupiedAt = [&](int x, int y, int z) {
+        return x >= 0 && y >= 0 && z >= 0 && x < g.x && y < g.y && z < g.z && occupied[at(x, y, z)] != 0;
+    };
+    const std::vector<std::uint8_t> d = octantDistances(occupied, g);
+    ASSERT_EQ(d.size(), 8 * occupied.size());
+    for (int z = 0; z < g.z; ++z)
+        for (int y = 0; y < g.y; ++y)
+            for (int x = 0; x < g.x; ++x)
+                for (int octant = 0; octant < 8; ++octant) {
+                    const int sx = octant & 1, sy = (octant >> 1) & 1, sz = octant >> 2;
+                    const glm::ivec3 step(sx ? -1 : 1, sy ? -1 : 1, sz ? -1 : 1);
+                    // The largest edge e whose cube {c + step * j, j in [0, e)^3} is empty.
+                    int edge = 0;
+                    for (bool empty = true; empty && edge < 255;) {
+                        const int e = edge + 1;  // does the cube of edge e stay empty?
+                        for (int k = 0; k < e && empty; ++k)
+                            for (int j = 0; j < e && empty; ++j)
+                                for (int i = 0; i < e && empty; ++i)
+                                    empty = !occupiedAt(x + step.x * i, y + step.y * j, z + step.z * k);
+                        if (empty) edge = e;
+                        if (edge > 20) edge = 255;  // beyond every occupied brick: the cap
+                    }
+                    const std::size_t byte = 8 * at(x, y, z) + std::size_t(4 * sx + sy + 2 * sz);
+                    EXPECT_EQ(int(d[byte]), edge) << x << " " << y << " " << z << " octant " << octant;
+                }
+    // The octants differ: (2, 2, 2) has the occupied (1, 1, 1) right behind it.
+    EXPECT_EQ(d[8 * at(2, 2, 2) + 4 + 1 + 2], 1);  // toward -x -y -z
+    EXPECT_GT(d[8 * at(2, 2, 2)], 1);               // toward +x +y +z
+    EXPECT_THROW(octantDistances({1, 0}, {2, 2, 1}), Error);
+}
+
+// The octant texture: an empty brick's bytes are 127 + its distances (capped at 128), an
+// occupied brick's are its sub-brick bits, low four in channels x and y of both texels, high
+// four in z and w.
+TEST(EmptySpaceSkipping, OctantTexelsHoldDistancesOrSubBrickBits) {
+    const glm::ivec3 g(3, 1, 1);
+    const std::vector<std::uint8_t> occupied{1, 0, 0};
+    const std::vector<std::uint8_t> masks{0xa5, 0xff, 0xff};
+    const std::vector<std::uint8_t> d = octantDistances(occupied, g);
+    const std::vector<std::uint8_t> t = octantTexels(d, masks);
+    ASSERT_EQ(t.size(), 24u);
+    for (int j = 0; j < 8; ++j) EXPECT_EQ(int(t[std::size_t(j)]), (j & 2) ? 0xa : 0x5) << j;
+    // Brick 1 looks toward +x at brick 2 and beyond the grid (empty: 255, capped at 128), and
+    // toward -x at the occupied brick 0 (1).
+    EXPECT_EQ(int(t[8 + 0]), 127 + 128);
+    EXPECT_EQ(int(t[8 + 4]), 127 + 1);
+    EXPECT_EQ(int(t[16 + 4]), 127 + 2);
+    EXPECT_THROW(octantTexels(d, {1, 2}), Error);
+}
+
 }  // namespace lucent::test
