@@ -121,9 +121,9 @@ public:
     /// volume texture holds them).
     void update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
                 double isoValue = -1.0, double margin = 1e-4);
-    /// Makes the octantDistances texture of the current occupancy too (for rays that search
-    /// for their ends, SKIP_ENDS: lib/emptyspace.glsl), 8 bytes per brick. Only after update;
-    /// kept, and re-made with the occupancy, from then on.
+    /// Makes the octant texture of the current occupancy too (octantTexels; SKIP_OCTANTS in
+    /// lib/emptyspace.glsl: emptyOctant, emptyAhead, skipEmptyEnds), 8 bytes per brick. Only
+    /// after update; kept, and re-made with the occupancy, from then on.
     void updateOctants();
     /// Binds the occupancy to unit 15 (the octant distances, where made, to unit 14) and sets
     /// `brickSize`, as lib/emptyspace.glsl reads them.

@@ -155,11 +155,10 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     // Shaded samples read value and gradient with one fetch where the texels hold both.
     if (in.gradients && in.gradients->carriesValue && defines.count("SHADING"))
         defines["GRADIENT_CARRIES_VALUE"] = "1";
-    if (defines.count("SKIP_EMPTY") && skipsEndsOnly()) {
-        defines["SKIP_ENDS"] = "1";
-        // The searches for the ends jump by the octant distances first (updateOccupancy).
-        if (occupancy_.octantsReady()) defines["SKIP_OCTANTS"] = "1";
-    }
+    if (defines.count("SKIP_EMPTY") && skipsEndsOnly()) defines["SKIP_ENDS"] = "1";
+    // The jumps go by the octant distances (updateOccupancy): the searches for the ends, or
+    // the test at every sample.
+    if (defines.count("SKIP_EMPTY") && occupancy_.octantsReady()) defines["SKIP_OCTANTS"] = "1";
     // An axis-aligned volume of cubic voxels: the gradient's world direction without the
     // matrix (GRADIENT_WORLD_SIGNS).
     if (needsGradients()) addGradientWorldDefine(defines, volumeTextureToWorld(*in.volume), in.volume->dims());
@@ -241,7 +240,9 @@ void Raycaster::updateOccupancy(const Inputs& in) {
     if (in.gradients && in.gradients->carriesValue && shading.get() != "none")
         margin += double(in.gradients->valueError) * std::abs(volumeTextureToTF(*in.volume).x);
     occupancy_.update(in.volume, *in.tf, skipIsoValue(), margin);
-    if (skipsEndsOnly()) occupancy_.updateOctants();
+    // Every brick jump of ours reads the octant texture (SKIP_OCTANTS): one inlined fetch
+    // where the RG8 occupancy's is a call (docs/performance.md).
+    occupancy_.updateOctants();
 }
 
 void Raycaster::resetSampleCounter() {

@@ -539,7 +539,7 @@ void main() {
     float across = 0.0;         // and of the first sample across
 #endif
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
-    BoxRay emptyRay = boxRay(start, dir);  // for the brick jumps in the loop
+    JumpRay emptyRay = jumpRay(start, dir);  // for the brick jumps in the loop
 #endif
     // The loop's ray parameters by a multiplication: a division at every sample lay on the
     // path from one sample's position to the next and cost 6 % of the MRI's Phong frame. The
@@ -560,10 +560,10 @@ void main() {
 #endif
         {
             vec3 lo, hi;
-            if (emptyRegion(p, lo, hi)) {
+            if (emptyAhead(emptyRay, p, lo, hi)) {
                 // Every sample up to where the ray leaves the empty box is transparent: go
                 // on with the first sample beyond, on the same sample grid.
-                int last = lastSampleInBrick(boxExit(emptyRay, lo, hi) * perUnit, i, n);
+                int last = lastSampleInBrick(boxExit(emptyRay.box, lo, hi) * perUnit, i, n);
 #if RAY_SPAWN
                 if (!spawned) previous = (float(last) + 0.5) * sampleStep;
 #endif

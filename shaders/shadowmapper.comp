@@ -55,15 +55,15 @@ void main() {
         if (first > 0) below = s0 + (float(first - 1) + 0.5) * ds;  // a transparent sample
 #endif
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
-        BoxRay emptyRay = boxRay(o, d);  // for the brick jumps in the loop
+        JumpRay emptyRay = jumpRay(o, d);  // for the brick jumps in the loop
 #endif
         for (int i = first; i < end; ++i) {
             float s = s0 + (float(i) + 0.5) * ds;
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
             vec3 lo, hi;
-            if (emptyRegion(o + s * d, lo, hi)) {
+            if (emptyAhead(emptyRay, o + s * d, lo, hi)) {
                 // Every sample up to where the ray leaves the empty box is below the threshold.
-                int last = lastSampleInBrick((boxExit(emptyRay, lo, hi) - s0) / ds, i, n);
+                int last = lastSampleInBrick((boxExit(emptyRay.box, lo, hi) - s0) / ds, i, n);
                 below = s0 + (float(last) + 0.5) * ds;
                 i = last;
                 continue;

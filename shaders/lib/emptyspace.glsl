@@ -113,6 +113,37 @@ bool emptyOctant(vec3 p, int texel, vec4 channel, bvec3 up, out vec3 lo, out vec
 }
 #endif
 
+// A ray's brick jumps inside a sampling loop (the test at every sample, not SKIP_ENDS): its
+// slab test prepared once, and where the octant texture is bound (SKIP_OCTANTS) the octant
+// its direction points into.
+struct JumpRay {
+    BoxRay box;
+#ifdef SKIP_OCTANTS
+    OctantRay octants;
+#endif
+};
+
+JumpRay jumpRay(vec3 o, vec3 d) {
+    JumpRay r;
+    r.box = boxRay(o, d);
+#ifdef SKIP_OCTANTS
+    r.octants = octantRay(d);
+#endif
+    return r;
+}
+
+// Whether p on the ray lies in empty space, and then an empty box [lo, hi] around it to jump
+// across (boxExit(r.box, lo, hi)): the cube ahead by the octant texture, one inlined fetch
+// (emptyOctant; the MRI in bricks mode 0.94x, the Cornell box 0.95x against emptyRegion's
+// call), or the centred box of emptyRegion.
+bool emptyAhead(JumpRay r, vec3 p, out vec3 lo, out vec3 hi) {
+#ifdef SKIP_OCTANTS
+    return emptyOctant(p, r.octants.aheadTexel, r.octants.aheadChannel, r.octants.aheadUp, lo, hi);
+#else
+    return emptyRegion(p, lo, hi);
+#endif
+}
+
 // The last sample inside a brick, for a ray whose sample k sits at k + 0.5 in sample units
 // and leaves the brick at `leave` (same units): at least i, the sample found in the brick, and
 // at most n - 1. Clamped before the conversion to int: a ray almost parallel to a face leaves

@@ -103,15 +103,15 @@ float shadowRayVisibility(vec3 p, bool opaque) {
 #if SKIP_ENDS
     if (skip) skipEmptyEnds(o, u * len, n, perUnit, first, end);
 #else
-    BoxRay emptyRay = boxRay(o, u);  // for the brick jumps in the loop
+    JumpRay emptyRay = jumpRay(o, u);  // for the brick jumps in the loop
 #endif
 #endif
     for (int i = first; i < end; ++i) {
         vec3 q = o + u * ((float(i) + 0.5) * dt);
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
         vec3 lo, hi;
-        if (skip && emptyRegion(q, lo, hi)) {
-            i = lastSampleInBrick(boxExit(emptyRay, lo, hi) / dt, i, n);
+        if (skip && emptyAhead(emptyRay, q, lo, hi)) {
+            i = lastSampleInBrick(boxExit(emptyRay.box, lo, hi) / dt, i, n);
             continue;
         }
 #endif
