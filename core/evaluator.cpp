@@ -225,6 +225,7 @@ EvaluationReport Evaluator::evaluate(const std::vector<Processor*>& targets) {
             }
             run.ran = true;
             run.stats = std::move(ctx.stats);
+            for (const std::string& w : ctx.warnings) report.warnings.push_back(p->label() + ": " + w);
             p->setValid();
             for (auto* in : p->inports()) in->markConsumed();
             if (ctx.outputsChanged)

@@ -31,6 +31,7 @@ struct EvaluationReport {
     std::uint64_t evaluation = 0;
     std::vector<ProcessorRun> runs;  // every processor of the network, scheduled ones in order
     std::vector<std::string> errors; // one per failure, naming processor and phase
+    std::vector<std::string> warnings;  // ProcessContext::warnings, each naming its processor
     std::vector<std::filesystem::path> outputs;  // files written by sinks
     double wallMs = 0.0;
     bool ok() const { return errors.empty(); }

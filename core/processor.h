@@ -44,6 +44,10 @@ struct ProcessContext {
     /// Counters a processor measured while it ran ("samples": volume samples taken, ...);
     /// reported per processor by the evaluator and `lucent run --json`.
     std::map<std::string, double> stats;
+    /// What a processor wants its user told although it produced a result (a limit of the
+    /// platform that changed it, ...): one sentence each, without the processor's name,
+    /// which the evaluator adds. `lucent run` prints them; they are no errors.
+    std::vector<std::string> warnings;
     /// Long steps (preprocessing) report their finished fraction in [0,1] here, from the
     /// thread that runs process(); the evaluator forwards it to its progress callback (a
     /// bar in `lucent run`, the editor's status bar). Empty when nobody listens.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/gl/glcontext.h"
 #include "core/gl/shadermanager.h"
 #include "core/scene.h"
 #include "core/shadinguniforms.h"
@@ -245,6 +246,22 @@ void Raycaster::updateOccupancy(const Inputs& in) {
     occupancy_.updateOctants();
 }
 
+std::optional<int> Raycaster::shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const {
+    const std::string& mode = shadows.get();
+    if (shading.get() == "none" || (mode != "opaqueRays" && mode != "alphaRays")) return std::nullopt;
+    if (!ctx.gl || ctx.gl->renderer().find("llvmpipe") == std::string::npos) return std::nullopt;
+    // The worst case: every sample of the longest ray shaded, each with a shadow ray along
+    // the volume's diagonal. Each loop iteration moves a ray on by a sample, but for the one
+    // at which a search stops; the primary ray's loops are reserved four times over, with
+    // room for loops the compiler may leave rolled (lib/shadowrays.glsl counts the same way).
+    const double diagonal = double(glm::length(glm::vec3(in.volume->dims())));
+    const double primary = std::ceil(diagonal * double(samplingRate.get())) + 2.0;
+    const double shadow = std::ceil(diagonal * double(shadowSamplingRate.get())) + 2.0;
+    const double reserve = 4.0 * primary + 1024.0;
+    if (reserve + primary * 2.0 * (shadow + 3.0) <= double(kLlvmpipeLoopLimit)) return std::nullopt;
+    return int(std::max(0.0, double(kLlvmpipeLoopLimit) - reserve));
+}
+
 void Raycaster::resetSampleCounter() {
     if (countSamples.get()) resetCounter64(sampleCounter_, 0);
 }
@@ -266,12 +283,18 @@ void Raycaster::process(ProcessContext& ctx) {
     }
 
     updateOccupancy(in);  // before the defines: emptySpaceMode auto looks at it
-    const auto defines = definesFor(in);
+    auto defines = definesFor(in);
+    const std::optional<int> loopBudget = shadowLoopBudget(ctx, in);
+    if (loopBudget) defines["LOOP_BUDGET"] = "1";
     auto program = ctx.shaders->program({"fullscreen.vert", "raycaster.frag", "", defines});
     ctx.stats["fixedStep"] = defines.count("FIXED_STEP") ? 1.0 : 0.0;
     setUniforms(*program, in);
     bindInputs(in);
     resetSampleCounter();
+    if (loopBudget) {
+        program->setUniform("loopBudget", *loopBudget);
+        resetCounter64(loopLimitCounter_, 1);  // binding 1 in raycaster.frag
+    }
 
     // Where the entry points come from the box's projection (EntryExitPoints), the pass covers
     // only the rectangle around it; the pixels beyond hold the background and the far depth.
@@ -322,6 +345,16 @@ void Raycaster::process(ProcessContext& ctx) {
     ctx.stats["pixels"] = double(pixelCount(rects));
     drawDepthWritingPass(*target_, *program, *empty_, rects);
     readSampleCounter(ctx);
+    if (loopBudget) {
+        const std::uint64_t cut = readCounter64(*loopLimitCounter_);
+        ctx.stats["loopLimitPixels"] = double(cut);
+        if (cut > 0)
+            ctx.warnings.push_back(
+                std::to_string(cut) + " pixels' shadow rays would have passed llvmpipe's limit of " +
+                std::to_string(kLlvmpipeLoopLimit) +
+                " loop iterations per pixel; their last samples kept the visibility of the last "
+                "shadow ray cast (lower shadowSamplingRate or samplingRate, or use a shadow volume)");
+    }
     reportSkipping(ctx, skipsEndsOnly());
     image.setData(target_);
 }

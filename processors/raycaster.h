@@ -17,6 +17,10 @@
 
 namespace lucent {
 
+/// Mesa's llvmpipe ends every loop of a shader invocation once its loops together have run
+/// this many iterations (docs/performance.md, "llvmpipe's loop limit").
+inline constexpr int kLlvmpipeLoopLimit = 65535;
+
 /// Front-to-back direct volume rendering between entry and exit points, with opacity
 /// correction for the sampling rate, early ray termination and optional Blinn-Phong shading
 /// (docs/shading-model.md). Features a network does not use are compiled out of the shader.
@@ -152,8 +156,12 @@ protected:
     /// Makes the occupancy of the bricks for this frame's volume and transfer function
     /// (OccupancyCache: a camera move re-uses it), bound to unit 15 by setUniforms.
     void updateOccupancy(const Inputs& in);
+    /// Where llvmpipe's loop limit could cut a pixel's shadow rays short (lib/shadowrays.glsl,
+    /// LOOP_BUDGET): the loop iterations the shadow rays may take, else nothing.
+    std::optional<int> shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const;
 
     std::unique_ptr<Buffer> sampleCounter_;
+    std::unique_ptr<Buffer> loopLimitCounter_;  // LOOP_BUDGET: pixels whose shadow rays ran out
     OccupancyCache occupancy_;
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;

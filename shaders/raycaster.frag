@@ -195,6 +195,13 @@ const int MAX_SAMPLES = 1 << 20;
 #ifdef COUNT_SAMPLES
 #include "lib/samplecounter.glsl"
 #endif
+#if defined(LOOP_BUDGET) && SHADING
+// The pixels whose shadow rays ran out of llvmpipe's loop budget (lib/shadowrays.glsl).
+layout(std430, binding = 1) buffer LoopLimit {
+    uint loopLimitPixels;
+    uint loopLimitPixelsHigh;  // the 64-bit counter's high word (readCounter64), never reached
+};
+#endif
 
 #if SHADING || RAY_SPAWN
 // A sample's gradient as the shading and the hits read it: a vector `along` the voxel-unit
@@ -661,6 +668,9 @@ void main() {
 #endif
 #ifdef COUNT_SAMPLES
     countSamples(uint(max(taken - skipped, 0) + partial));
+#endif
+#if defined(LOOP_BUDGET) && SHADING
+    if (loopBudgetExceeded) atomicAdd(loopLimitPixels, 1u);
 #endif
     vec4 result = overBackground(acc, env);
 #if RAY_SPAWN

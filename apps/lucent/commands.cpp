@@ -64,8 +64,8 @@ const char* kRunHelp =
     "  --timing               print per-processor CPU and GPU times\n"
     "  --json                 print one JSON object: outputs, processors (name, type, runs,\n"
     "                         cpu_ms, gpu_ms, gpu_bytes, stats), frame_ms_median, frames,\n"
-    "                         memory_budget_bytes, gpu_memory_budget_bytes, errors (times and\n"
-    "                         stats are medians over the runs)\n"
+    "                         memory_budget_bytes, gpu_memory_budget_bytes, errors, warnings\n"
+    "                         (times and stats are medians over the runs)\n"
     "  --plugin-dir DIR       also load plugins from DIR (repeatable)\n"
     "  --memory-budget SIZE   host memory for volumes, e.g. 512M or 2G (default: half of\n"
     "                         physical memory, or $LUCENT_MEMORY_BUDGET); larger volumes are\n"
@@ -226,6 +226,7 @@ int runCommand(Args& args) {
     std::map<Processor*, Stats> stats;
     std::vector<double> frameMs;
     std::vector<std::string> errors;
+    std::vector<std::string> warnings;
     std::vector<std::string> outputs;
     for (int f = 0; f < frames; ++f) {
         if (f > 0 && orbit != 0.0) orbitCameras(*net, float(orbit));
@@ -235,6 +236,9 @@ int runCommand(Args& args) {
         frameMs.push_back(rep.wallMs);
         for (auto& e : rep.errors) {
             if (std::find(errors.begin(), errors.end(), e) == errors.end()) errors.push_back(e);
+        }
+        for (auto& e : rep.warnings) {
+            if (std::find(warnings.begin(), warnings.end(), e) == warnings.end()) warnings.push_back(e);
         }
         for (auto& o : rep.outputs) {
             std::string s = o.string();
@@ -286,6 +290,9 @@ int runCommand(Args& args) {
         w.key("errors").beginArray();
         for (auto& e : errors) w.value(e);
         w.endArray();
+        w.key("warnings").beginArray();
+        for (auto& e : warnings) w.value(e);
+        w.endArray();
         w.endObject();
         std::cout << w.str() << "\n";
     } else {
@@ -309,6 +316,7 @@ int runCommand(Args& args) {
                         frames);
         }
     }
+    for (auto& e : warnings) std::cerr << "lucent run: warning: " << e << "\n";
     for (auto& e : errors) std::cerr << "lucent run: error: " << e << "\n";
     return errors.empty() ? 0 : 1;
 }

@@ -19,7 +19,26 @@ bool shadowFromPoint = false;
 vec3 shadowLightAt = vec3(0.0);
 float shadowRayRate = 0.0, shadowRayThreshold = 0.0, shadowRayBias = 0.0;
 vec3 shadowDims = vec3(0.0);
+#ifdef LOOP_BUDGET
+// llvmpipe ends every loop of a shader invocation for good once its loops together have run
+// 65535 iterations (Mesa's gallivm loop limiter; docs/performance.md, "llvmpipe's loop
+// limit"): the lanes then do nothing more, and the pixel comes out wrong. A pixel's shadow
+// rays can take it there (a faint transfer function: hundreds of shaded samples, each with a
+// shadow ray through the volume). With LOOP_BUDGET (the Raycaster on llvmpipe, where the
+// worst case reaches the limit) the shadow rays count their iterations, and a ray that could
+// pass loopBudget is not cast: its sample keeps the last ray's visibility, and the pixel
+// counts in the statistic loopLimitPixels.
+uniform int loopBudget;  // 65535 less what the primary ray's own loops may take
+int rayLoopBudget = 0;
+int loopIterations = 0;  // the shadow rays' loop iterations so far (a bound)
+bool loopBudgetExceeded = false;
+float loopLastVisibility = 1.0;
+#endif
+
 void beginShadowRays() {
+#ifdef LOOP_BUDGET
+    rayLoopBudget = hoisted(loopBudget);
+#endif
     shadowFromPoint = hoisted(shadowLightIsPoint) != 0;
     shadowLightAt = hoisted(shadowLight);
     shadowRayRate = hoisted(shadowRate);
@@ -79,7 +98,7 @@ float shadowStepTransmittance(float a, float dt) {
 // SHADOW_FIXED_STEP m (the shadow rays' rate is 2^m: Raycaster::definesFor, ShadowVolume):
 // whole steps of 2^-m voxels, then one partial step at the end, as FIXED_STEP divides the
 // primary rays (raycaster.frag); otherwise n equal steps.
-float shadowRayVisibility(vec3 p, bool opaque) {
+float shadowRayVisibilityCast(vec3 p, bool opaque) {
     vec3 o, u;
     float len;
     if (!shadowRay(p, o, u, len)) return 1.0;
@@ -92,6 +111,17 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     int n = int(clamp(ceil(len * shadowRayRate), 1.0, float(MAX_SHADOW_SAMPLES)));
     float dt = len / float(n);
     float perUnit = float(n);
+#endif
+#ifdef LOOP_BUDGET
+    // Every loop iteration of a ray's search and sampling moves it on by a sample or more,
+    // but for the one at which each search stops: at most n + 2 (twice that, for loops the
+    // compiler may not have unrolled).
+    int cost = 2 * (n + 3);
+    if (loopIterations + cost > rayLoopBudget) {
+        loopBudgetExceeded = true;
+        return loopLastVisibility;
+    }
+    loopIterations += cost;
 #endif
     float T = 1.0;
     int first = 0, end = n;
@@ -135,4 +165,15 @@ float shadowRayVisibility(vec3 p, bool opaque) {
     }
 #endif
     return T;
+}
+
+// shadowRayVisibilityCast, whose result LOOP_BUDGET keeps for the samples whose rays it
+// does not cast.
+float shadowRayVisibility(vec3 p, bool opaque) {
+#ifdef LOOP_BUDGET
+    loopLastVisibility = shadowRayVisibilityCast(p, opaque);
+    return loopLastVisibility;
+#else
+    return shadowRayVisibilityCast(p, opaque);
+#endif
 }

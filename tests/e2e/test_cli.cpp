@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 
 #include "tests/e2e/cli.h"
 
@@ -233,4 +234,30 @@ TEST(CliTest, SwitchesTakeNoValue) {
     r = runLucent("gradients --size 4096");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(contains(r.out, "out of range 1..512")) << r.out;
+}
+
+// llvmpipe ends a shader invocation's loops once they have run 65535 iterations together: a
+// faint transfer function gives each pixel hundreds of shaded samples, each with an alpha
+// shadow ray through the volume, past that. The Raycaster counts those pixels and `lucent
+// run` warns (lib/shadowrays.glsl, LOOP_BUDGET); the network's own transfer function stays
+// far below the limit and gets no warning.
+TEST(CliTest, ShadowRaysPastLlvmpipesLoopLimitAreReported) {
+    auto dir = freshDir("looplimit");
+    const std::string base = "run " + network("shadows-alpharays.xml") + " --size 48x48 --json --output " +
+                             quoted(dir);
+    auto fog = runLucent(base + " --set 'tf.keys=0 0 0 0 0; 0.1 1 1 1 0.004; 1 1 1 1 0.004'");
+    ASSERT_EQ(fog.exitCode, 0) << fog.out;
+    if (!contains(fog.out, "llvmpipe")) GTEST_SKIP() << "not llvmpipe: no loop limit";
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(fog.out, m, std::regex("\"loopLimitPixels\":([0-9.e+]+)"))) << fog.out;
+    EXPECT_GT(std::stod(m[1].str()), 100.0) << fog.out;
+    EXPECT_TRUE(contains(fog.out, "lucent run: warning: 'raycaster' (Raycaster): ")) << fog.out;
+    EXPECT_TRUE(contains(fog.out, "\"warnings\":[\"'raycaster' (Raycaster): ")) << fog.out;
+    auto plain = runLucent(base);
+    ASSERT_EQ(plain.exitCode, 0) << plain.out;
+    ASSERT_TRUE(std::regex_search(plain.out, m, std::regex("\"loopLimitPixels\":([0-9.e+]+)"))) << plain.out;
+    EXPECT_EQ(std::stod(m[1].str()), 0.0) << plain.out;
+    EXPECT_FALSE(contains(plain.out, "lucent run: warning")) << plain.out;
+    EXPECT_TRUE(contains(plain.out, "\"warnings\":[]")) << plain.out;
+    std::filesystem::remove_all(dir);
 }
