@@ -246,6 +246,11 @@ void Raycaster::updateOccupancy(const Inputs& in) {
     occupancy_.updateOctants();
 }
 
+double Raycaster::primaryRaySamples(const Inputs& in) const {
+    // The longest ray crosses the volume's diagonal; the partial step and rounding add two.
+    return std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(samplingRate.get())) + 2.0;
+}
+
 std::optional<int> Raycaster::shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const {
     const std::string& mode = shadows.get();
     if (shading.get() == "none" || (mode != "opaqueRays" && mode != "alphaRays")) return std::nullopt;
@@ -254,9 +259,9 @@ std::optional<int> Raycaster::shadowLoopBudget(const ProcessContext& ctx, const 
     // the volume's diagonal. Each loop iteration moves a ray on by a sample, but for the one
     // at which a search stops; the primary ray's loops are reserved four times over, with
     // room for loops the compiler may leave rolled (lib/shadowrays.glsl counts the same way).
-    const double diagonal = double(glm::length(glm::vec3(in.volume->dims())));
-    const double primary = std::ceil(diagonal * double(samplingRate.get())) + 2.0;
-    const double shadow = std::ceil(diagonal * double(shadowSamplingRate.get())) + 2.0;
+    const double primary = primaryRaySamples(in);
+    const double shadow =
+        std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(shadowSamplingRate.get())) + 2.0;
     const double reserve = 4.0 * primary + 1024.0;
     if (reserve + primary * 2.0 * (shadow + 3.0) <= double(kLlvmpipeLoopLimit)) return std::nullopt;
     return int(std::max(0.0, double(kLlvmpipeLoopLimit) - reserve));
@@ -345,6 +350,12 @@ void Raycaster::process(ProcessContext& ctx) {
     ctx.stats["pixels"] = double(pixelCount(rects));
     drawDepthWritingPass(*target_, *program, *empty_, rects);
     readSampleCounter(ctx);
+    // A ray longer than the limit ends there, whatever the budget of its shadow rays.
+    if (const double longest = primaryRaySamples(in);
+        ctx.gl && longest > double(kLlvmpipeLoopLimit) && ctx.gl->renderer().find("llvmpipe") != std::string::npos)
+        ctx.warnings.push_back("the longest rays take up to " + std::to_string(std::int64_t(longest)) +
+                               " samples, more than llvmpipe's limit of " + std::to_string(kLlvmpipeLoopLimit) +
+                               " loop iterations per pixel: they end there (lower samplingRate)");
     if (loopBudget) {
         const std::uint64_t cut = readCounter64(*loopLimitCounter_);
         ctx.stats["loopLimitPixels"] = double(cut);

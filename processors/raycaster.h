@@ -159,6 +159,8 @@ protected:
     /// Where llvmpipe's loop limit could cut a pixel's shadow rays short (lib/shadowrays.glsl,
     /// LOOP_BUDGET): the loop iterations the shadow rays may take, else nothing.
     std::optional<int> shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const;
+    /// The most samples a primary ray can take (along the volume's diagonal).
+    double primaryRaySamples(const Inputs& in) const;
 
     std::unique_ptr<Buffer> sampleCounter_;
     std::unique_ptr<Buffer> loopLimitCounter_;  // LOOP_BUDGET: pixels whose shadow rays ran out

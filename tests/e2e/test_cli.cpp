@@ -261,3 +261,20 @@ TEST(CliTest, ShadowRaysPastLlvmpipesLoopLimitAreReported) {
     EXPECT_TRUE(contains(plain.out, "\"warnings\":[]")) << plain.out;
     std::filesystem::remove_all(dir);
 }
+
+// A primary ray of more samples than llvmpipe's loop limit ends at it: a 600^3 cube at rate
+// 64 (diagonal 1039 voxels, 66 513 samples) gets a warning, at rate 32 none.
+TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
+    auto dir = freshDir("longrays");
+    const std::string base = "run " + network("procedural-cube.xml") +
+                             " --set source.size=600 --size 8x8 --json --output " + quoted(dir);
+    auto longer = runLucent(base + " --set raycaster.samplingRate=64");
+    ASSERT_EQ(longer.exitCode, 0) << longer.out;
+    if (!contains(longer.out, "llvmpipe")) GTEST_SKIP() << "not llvmpipe: no loop limit";
+    EXPECT_TRUE(contains(longer.out, "lucent run: warning: 'raycaster' (Raycaster): the longest rays take up "
+                                     "to 66513 samples")) << longer.out;
+    auto shorter = runLucent(base + " --set raycaster.samplingRate=32");
+    ASSERT_EQ(shorter.exitCode, 0) << shorter.out;
+    EXPECT_FALSE(contains(shorter.out, "lucent run: warning")) << shorter.out;
+    std::filesystem::remove_all(dir);
+}
