@@ -360,7 +360,7 @@ void OccupancyCache::bind(Program& program) const {
     if (!texture_) return;
     program.setUniform("brickSize", float(ranges_->brickSize));
     texture_->bind(15);
-    if (octants_) octants_->bind(14);
+    if (octantsReady()) octants_->bind(14);
 }
 
 }  // namespace lucent

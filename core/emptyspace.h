@@ -63,7 +63,7 @@ std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupie
 /// signs (sx, sy, sz), 1 for minus: the octant texture's order (octantTexels).
 std::vector<std::uint8_t> octantDistances(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
 
-/// The octant texture that the searches for a ray's ends read (lib/emptyspace.glsl,
+/// The octant texture that the Raycaster's brick jumps read (lib/emptyspace.glsl,
 /// emptyOctant): an RGBA8 grid of (2 bricks.x, bricks.y, bricks.z) texels, brick (x, y, z) at
 /// texels 2x (the octants of +x) and 2x + 1 (-x), whose channels are the octants of +y+z,
 /// -y+z, +y-z and -y-z. An empty brick's byte is 127 + its octant distance (capped at 128).
@@ -128,7 +128,7 @@ public:
     /// Binds the occupancy to unit 15 (the octant distances, where made, to unit 14) and sets
     /// `brickSize`, as lib/emptyspace.glsl reads them.
     void bind(Program& program) const;
-    bool octantsReady() const { return octants_ != nullptr; }
+    bool octantsReady() const { return octants_ != nullptr && !octantsStale_; }
     bool ready() const { return texture_ != nullptr; }
     /// interiorEmptyFraction of the current occupancy.
     double interiorEmptyFraction() const { return interiorEmpty_; }

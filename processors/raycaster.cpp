@@ -246,6 +246,14 @@ void Raycaster::updateOccupancy(const Inputs& in) {
     occupancy_.updateOctants();
 }
 
+namespace {
+
+bool onLlvmpipe(const ProcessContext& ctx) {
+    return ctx.gl && ctx.gl->renderer().find("llvmpipe") != std::string::npos;
+}
+
+}  // namespace
+
 double Raycaster::primaryRaySamples(const Inputs& in) const {
     // The longest ray crosses the volume's diagonal; the partial step and rounding add two.
     return std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(samplingRate.get())) + 2.0;
@@ -254,7 +262,7 @@ double Raycaster::primaryRaySamples(const Inputs& in) const {
 std::optional<int> Raycaster::shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const {
     const std::string& mode = shadows.get();
     if (shading.get() == "none" || (mode != "opaqueRays" && mode != "alphaRays")) return std::nullopt;
-    if (!ctx.gl || ctx.gl->renderer().find("llvmpipe") == std::string::npos) return std::nullopt;
+    if (!onLlvmpipe(ctx)) return std::nullopt;
     // The worst case: every sample of the longest ray shaded, each with a shadow ray along
     // the volume's diagonal. Each loop iteration moves a ray on by a sample, but for the one
     // at which a search stops; the primary ray's loops are reserved four times over, with
@@ -350,21 +358,26 @@ void Raycaster::process(ProcessContext& ctx) {
     ctx.stats["pixels"] = double(pixelCount(rects));
     drawDepthWritingPass(*target_, *program, *empty_, rects);
     readSampleCounter(ctx);
-    // A ray longer than the limit ends there, whatever the budget of its shadow rays.
-    if (const double longest = primaryRaySamples(in);
-        ctx.gl && longest > double(kLlvmpipeLoopLimit) && ctx.gl->renderer().find("llvmpipe") != std::string::npos)
+    // A ray longer than the limit ends there, whatever the budget of its shadow rays. The
+    // limiter counts a SIMD group's iterations, and every primary step can add forced
+    // iterations of the loops inside it (a loop whose lanes are all off still runs once):
+    // four per sample are reserved, as for the shadow rays' budget.
+    if (const double longest = primaryRaySamples(in); onLlvmpipe(ctx) && 4.0 * longest > double(kLlvmpipeLoopLimit))
         ctx.warnings.push_back("the longest rays take up to " + std::to_string(std::int64_t(longest)) +
-                               " samples, more than llvmpipe's limit of " + std::to_string(kLlvmpipeLoopLimit) +
-                               " loop iterations per pixel: they end there (lower samplingRate)");
+                               " samples, which with the loops inside each step may pass llvmpipe's limit of " +
+                               std::to_string(kLlvmpipeLoopLimit) +
+                               " loop iterations per SIMD group of pixels: such rays end there (lower samplingRate)");
     if (loopBudget) {
         const std::uint64_t cut = readCounter64(*loopLimitCounter_);
         ctx.stats["loopLimitPixels"] = double(cut);
+        // Without the count, so that the frames of an orbit say it once.
         if (cut > 0)
             ctx.warnings.push_back(
-                std::to_string(cut) + " pixels' shadow rays would have passed llvmpipe's limit of " +
+                "some pixels' shadow rays would have passed llvmpipe's limit of " +
                 std::to_string(kLlvmpipeLoopLimit) +
-                " loop iterations per pixel; their last samples kept the visibility of the last "
-                "shadow ray cast (lower shadowSamplingRate or samplingRate, or use a shadow volume)");
+                " loop iterations per SIMD group of pixels; the samples whose rays did not fit kept the "
+                "visibility of the last ray cast (statistic loopLimitPixels counts the pixels; lower "
+                "shadowSamplingRate or samplingRate, or use a shadow volume)");
     }
     reportSkipping(ctx, skipsEndsOnly());
     image.setData(target_);

@@ -30,6 +30,9 @@
 //     SKIP_ENDS          1: only those before the first and after the last occupied brick,
 //                        outside the sampling loop, which then tests no occupancy (the
 //                        Raycaster's emptySpaceMode; not with RAY_SPAWN); 0: at every sample
+//     SKIP_OCTANTS       1: every jump reads the octant texture (unit 14; lib/emptyspace.glsl)
+//   LOOP_BUDGET          1: the shadow rays keep within llvmpipe's loop limit and count the
+//                        pixels where they could not (lib/shadowrays.glsl; SSBO 1)
 //   FIXED_STEP m         the sampling rate is 2^m: whole steps of 2^-m voxels and one partial
 //                        step at the end (below; Raycaster::definesFor)
 //   SHININESS_BITS n     an integer shininess of n binary digits (lib/shading.glsl)
@@ -195,7 +198,8 @@ const int MAX_SAMPLES = 1 << 20;
 #ifdef COUNT_SAMPLES
 #include "lib/samplecounter.glsl"
 #endif
-#if defined(LOOP_BUDGET) && SHADING
+#if defined(LOOP_BUDGET) && SHADING && (SHADOW_MODE == SHADOW_OPAQUE_RAYS || SHADOW_MODE == SHADOW_ALPHA_RAYS)
+#define COUNT_LOOP_LIMIT 1
 // The pixels whose shadow rays ran out of llvmpipe's loop budget (lib/shadowrays.glsl).
 layout(std430, binding = 1) buffer LoopLimit {
     uint loopLimitPixels;
@@ -669,7 +673,7 @@ void main() {
 #ifdef COUNT_SAMPLES
     countSamples(uint(max(taken - skipped, 0) + partial));
 #endif
-#if defined(LOOP_BUDGET) && SHADING
+#ifdef COUNT_LOOP_LIMIT
     if (loopBudgetExceeded) atomicAdd(loopLimitPixels, 1u);
 #endif
     vec4 result = overBackground(acc, env);

@@ -63,14 +63,15 @@ bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
 
 #ifdef SKIP_OCTANTS
 // The bricks' octant distances and sub-brick bits in one RGBA8 texture, two texels per brick
-// along x (OccupancyCache::updateOctants, octantTexels in core/emptyspace.h): the searches
-// for a ray's ends (skipEmptyEnds) read nothing else. One fetch, which llvmpipe inlines for
+// along x (OccupancyCache::updateOctants, octantTexels in core/emptyspace.h): the jumps of
+// skipEmptyEnds and emptyAhead read nothing else. One fetch, which llvmpipe inlines for
 // RGBA8 (the RG8 occupancy's is a call), gives a jump both the distance and the sub-bricks.
 layout(binding = 14) uniform sampler3D octantDistance;
 
 // Which texel and channel of a brick a ray reads for the octant its direction points into
 // (ahead) and for the one it comes from (behind: the search from its end). An axis the ray
-// does not move along counts as up: the ray stays in the brick's slab of it either way.
+// does not move along counts as up ahead and down behind: the ray stays in the brick's slab
+// of it either way.
 struct OctantRay {
     int aheadTexel, behindTexel;       // 0: the octants of +x, 1: of -x
     vec4 aheadChannel, behindChannel;  // one-hot: +y+z, -y+z, +y-z, -y-z

@@ -114,8 +114,10 @@ float shadowRayVisibilityCast(vec3 p, bool opaque) {
 #endif
 #ifdef LOOP_BUDGET
     // Every loop iteration of a ray's search and sampling moves it on by a sample or more,
-    // but for the one at which each search stops: at most n + 2 (twice that, for loops the
-    // compiler may not have unrolled).
+    // but for the one at which each search stops: at most n + 3 of this lane's. The limiter
+    // counts the SIMD group's iterations, though, and a group's shadow rays run as long as
+    // its longest: twice that is slack for lanes whose rays are shorter than their
+    // neighbours', not a bound (docs/performance.md).
     int cost = 2 * (n + 3);
     if (loopIterations + cost > rayLoopBudget) {
         loopBudgetExceeded = true;

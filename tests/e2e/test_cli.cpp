@@ -262,8 +262,9 @@ TEST(CliTest, ShadowRaysPastLlvmpipesLoopLimitAreReported) {
     std::filesystem::remove_all(dir);
 }
 
-// A primary ray of more samples than llvmpipe's loop limit ends at it: a 600^3 cube at rate
-// 64 (diagonal 1039 voxels, 66 513 samples) gets a warning, at rate 32 none.
+// A primary ray whose samples, four loop iterations reserved for each, pass llvmpipe's loop
+// limit may end at it: a 600^3 cube at rate 64 (diagonal 1039 voxels, 66 513 samples) gets
+// a warning, at rate 8 (8 316) none.
 TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
     auto dir = freshDir("longrays");
     const std::string base = "run " + network("procedural-cube.xml") +
@@ -273,7 +274,7 @@ TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
     if (!contains(longer.out, "llvmpipe")) GTEST_SKIP() << "not llvmpipe: no loop limit";
     EXPECT_TRUE(contains(longer.out, "lucent run: warning: 'raycaster' (Raycaster): the longest rays take up "
                                      "to 66513 samples")) << longer.out;
-    auto shorter = runLucent(base + " --set raycaster.samplingRate=32");
+    auto shorter = runLucent(base + " --set raycaster.samplingRate=8");
     ASSERT_EQ(shorter.exitCode, 0) << shorter.out;
     EXPECT_FALSE(contains(shorter.out, "lucent run: warning")) << shorter.out;
     std::filesystem::remove_all(dir);
