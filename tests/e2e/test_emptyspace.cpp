@@ -483,6 +483,94 @@ TEST(EmptySpaceSkipping, PointsOnTheFarFaceBelongToTheLastVoxel) {
     shaders.clear();
 }
 
+// emptyOctant, which every jump of the Raycaster's takes, says a point is empty exactly where
+// its brick or its sub-brick is, for every octant, and the box it gives holds the point and
+// no occupied brick (a cube in the octant) or no occupied sub-brick (a sub-brick): random
+// points in a 26 x 23 x 21 volume (partial bricks at the far edges) with a few opaque voxels,
+// checked against the CPU's occupancy of 4^3 bricks and 2^3 sub-bricks. It fails with the
+// cube on the wrong side of its brick, which no image shows (the jump is then one brick).
+TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
+    auto gl = GLContext::create(GLBackend::OSMesa);
+    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
+                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    const glm::ivec3 dims(26, 23, 21);
+    auto volume = std::make_shared<Volume>(dims, VoxelType::UInt8);
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) volume->setVoxel(x, y, z, 0);
+    for (glm::ivec3 v : {glm::ivec3(3, 4, 5), glm::ivec3(17, 9, 2), glm::ivec3(12, 20, 15), glm::ivec3(25, 0, 20),
+                         glm::ivec3(9, 9, 9), glm::ivec3(10, 9, 9)})
+        volume->setVoxel(v.x, v.y, v.z, 255);
+    TransferFunction tf;
+    tf.setKeys({{0.0f, {1, 1, 1, 0}}, {0.5f, {1, 1, 1, 0}}, {0.6f, {1, 1, 1, 1}}, {1.0f, {1, 1, 1, 1}}});
+    OccupancyCache cache;
+    cache.update(volume, tf);
+    cache.updateOctants();
+    ASSERT_TRUE(cache.octantsReady());
+    const BrickRanges bricks = computeBrickRanges(*volume, 4), subs = computeBrickRanges(*volume, 2);
+    const std::vector<std::uint8_t> occupied = brickOccupancy(bricks, tf), subOccupied = brickOccupancy(subs, tf);
+    const auto occupiedAt = [](const BrickRanges& r, const std::vector<std::uint8_t>& o, glm::ivec3 c) {
+        return o[(std::size_t(c.z) * std::size_t(r.bricks.y) + std::size_t(c.y)) * std::size_t(r.bricks.x) +
+                 std::size_t(c.x)] != 0;
+    };
+    // Any occupied cell of `r` (cells of `size` voxels) overlapping the open box (lo, hi)?
+    const auto boxHitsOccupied = [&](const BrickRanges& r, const std::vector<std::uint8_t>& o, int size,
+                                     glm::vec3 lo, glm::vec3 hi) {
+        const glm::vec3 cl = lo * glm::vec3(dims) / float(size), ch = hi * glm::vec3(dims) / float(size);
+        const glm::ivec3 a = glm::max(glm::ivec3(glm::floor(cl + 1e-3f)), glm::ivec3(0));
+        const glm::ivec3 b = glm::min(glm::ivec3(glm::ceil(ch - 1e-3f)), r.bricks);
+        for (int z = a.z; z < b.z; ++z)
+            for (int y = a.y; y < b.y; ++y)
+                for (int x = a.x; x < b.x; ++x)
+                    if (occupiedAt(r, o, {x, y, z})) return true;
+        return false;
+    };
+    std::vector<glm::vec4> points;
+    std::uint32_t seed = 12345;
+    const auto next = [&] { seed = seed * 1664525u + 1013904223u; return float(seed >> 8) / float(1 << 24); };
+    for (int k = 0; k < 400; ++k) points.push_back(glm::vec4(next(), next(), next(), float(k % 8)));
+    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
+    in.setData(points.size() * sizeof(glm::vec4), points.data());
+    out.setData(2 * points.size() * sizeof(glm::vec4), nullptr);
+    ProgramSpec spec;
+    spec.compute = "emptyoctant.comp";
+    auto program = shaders.program(spec);
+    program->use();
+    program->setUniform("volumeDims", glm::vec3(dims));
+    program->setUniform("count", int(points.size()));
+    cache.bind(*program);
+    in.bindBase(1);
+    out.bindBase(2);
+    program->dispatch(GLuint((points.size() + 15) / 16));
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<glm::vec4> got(2 * points.size());
+    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(glm::vec4)), got.data());
+    int empties = 0, cubes = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const glm::vec3 p(points[k]);
+        const glm::ivec3 voxel = glm::clamp(glm::ivec3(glm::floor(p * glm::vec3(dims))), glm::ivec3(0), dims - 1);
+        const bool brickEmpty = !occupiedAt(bricks, occupied, voxel / 4);
+        const bool subEmpty = !occupiedAt(subs, subOccupied, voxel / 2);
+        const bool empty = got[2 * k].x != 0.0f;
+        const glm::vec3 lo(got[2 * k].y, got[2 * k].z, got[2 * k].w), hi(got[2 * k + 1]);
+        EXPECT_EQ(empty, brickEmpty || subEmpty) << "point " << k;
+        if (!empty) continue;
+        ++empties;
+        EXPECT_TRUE(glm::all(glm::lessThanEqual(lo, p + 1e-6f)) && glm::all(glm::lessThanEqual(p, hi + 1e-6f)))
+            << "point " << k << " outside its box";
+        if (brickEmpty) {
+            ++cubes;
+            EXPECT_FALSE(boxHitsOccupied(bricks, occupied, 4, lo, hi)) << "point " << k << " octant " << k % 8;
+        } else {
+            EXPECT_FALSE(boxHitsOccupied(subs, subOccupied, 2, lo, hi)) << "point " << k << " octant " << k % 8;
+        }
+    }
+    EXPECT_GT(empties, 300);
+    EXPECT_GT(cubes, 250);
+    EXPECT_EQ(gl->checkErrors(), "");
+    shaders.clear();
+}
+
 // The brick jumps' slab test on a ray prepared once (BoxRay: 1/d per axis) gives the general
 // test's exit and entry but for rounding, whatever the signs of d, and an axis along which
 // the ray does not move (0, -0, NaN) limits neither. A short jump would only cost iterations,
