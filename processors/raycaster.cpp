@@ -254,6 +254,31 @@ bool onLlvmpipe(const ProcessContext& ctx) {
 
 }  // namespace
 
+void Raycaster::warnLongRays(ProcessContext& ctx, const Inputs& in) const {
+    // A ray longer than the limit ends there, whatever the budget of its shadow rays. The
+    // limiter counts a SIMD group's iterations, and every primary step can add forced
+    // iterations of the loops inside it (a loop whose lanes are all off still runs once):
+    // four per sample are reserved, as for the shadow rays' budget.
+    const double longest = primaryRaySamples(in);
+    if (onLlvmpipe(ctx) && 4.0 * longest > double(kLlvmpipeLoopLimit))
+        ctx.warnings.push_back("the longest rays take up to " + std::to_string(std::int64_t(longest)) +
+                               " samples, which with the loops inside each step may pass llvmpipe's limit of " +
+                               std::to_string(kLlvmpipeLoopLimit) +
+                               " loop iterations per SIMD group of pixels: such rays end there (lower samplingRate)");
+}
+
+void Raycaster::reportLoopLimit(ProcessContext& ctx, std::uint64_t pixels) const {
+    ctx.stats["loopLimitPixels"] = double(pixels);
+    // Without the count, so that the frames of an orbit say it once.
+    if (pixels > 0)
+        ctx.warnings.push_back(
+            "some pixels' shadow rays would have passed llvmpipe's limit of " +
+            std::to_string(kLlvmpipeLoopLimit) +
+            " loop iterations per SIMD group of pixels; the samples whose rays did not fit kept the "
+            "visibility of the last ray cast (statistic loopLimitPixels counts the pixels; lower "
+            "shadowSamplingRate or samplingRate, or use a shadow volume)");
+}
+
 double Raycaster::primaryRaySamples(const Inputs& in) const {
     // The longest ray crosses the volume's diagonal; the partial step and rounding add two.
     return std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(samplingRate.get())) + 2.0;
@@ -358,27 +383,8 @@ void Raycaster::process(ProcessContext& ctx) {
     ctx.stats["pixels"] = double(pixelCount(rects));
     drawDepthWritingPass(*target_, *program, *empty_, rects);
     readSampleCounter(ctx);
-    // A ray longer than the limit ends there, whatever the budget of its shadow rays. The
-    // limiter counts a SIMD group's iterations, and every primary step can add forced
-    // iterations of the loops inside it (a loop whose lanes are all off still runs once):
-    // four per sample are reserved, as for the shadow rays' budget.
-    if (const double longest = primaryRaySamples(in); onLlvmpipe(ctx) && 4.0 * longest > double(kLlvmpipeLoopLimit))
-        ctx.warnings.push_back("the longest rays take up to " + std::to_string(std::int64_t(longest)) +
-                               " samples, which with the loops inside each step may pass llvmpipe's limit of " +
-                               std::to_string(kLlvmpipeLoopLimit) +
-                               " loop iterations per SIMD group of pixels: such rays end there (lower samplingRate)");
-    if (loopBudget) {
-        const std::uint64_t cut = readCounter64(*loopLimitCounter_);
-        ctx.stats["loopLimitPixels"] = double(cut);
-        // Without the count, so that the frames of an orbit say it once.
-        if (cut > 0)
-            ctx.warnings.push_back(
-                "some pixels' shadow rays would have passed llvmpipe's limit of " +
-                std::to_string(kLlvmpipeLoopLimit) +
-                " loop iterations per SIMD group of pixels; the samples whose rays did not fit kept the "
-                "visibility of the last ray cast (statistic loopLimitPixels counts the pixels; lower "
-                "shadowSamplingRate or samplingRate, or use a shadow volume)");
-    }
+    warnLongRays(ctx, in);
+    if (loopBudget) reportLoopLimit(ctx, readCounter64(*loopLimitCounter_));
     reportSkipping(ctx, skipsEndsOnly());
     image.setData(target_);
 }

@@ -161,6 +161,10 @@ protected:
     std::optional<int> shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const;
     /// The most samples a primary ray can take (along the volume's diagonal).
     double primaryRaySamples(const Inputs& in) const;
+    /// A warning where the longest rays may pass llvmpipe's loop limit on their own.
+    void warnLongRays(ProcessContext& ctx, const Inputs& in) const;
+    /// The statistic loopLimitPixels, and a warning where it is not 0.
+    void reportLoopLimit(ProcessContext& ctx, std::uint64_t pixels) const;
 
     std::unique_ptr<Buffer> sampleCounter_;
     std::unique_ptr<Buffer> loopLimitCounter_;  // LOOP_BUDGET: pixels whose shadow rays ran out

@@ -48,8 +48,12 @@ void RayTracer::process(ProcessContext& ctx) {
     int passes = 0;
     skippedEnds_ = false;
     fixedStep_ = false;
+    loopBudgeted_ = false;
+    loopLimitPixels_ = 0;
     trace(ctx, in, frame, 0, 0, passes);
     readSampleCounter(ctx);
+    warnLongRays(ctx, in);
+    if (loopBudgeted_) reportLoopLimit(ctx, loopLimitPixels_);
     reportSkipping(ctx, skippedEnds_);
     ctx.stats["passes"] = passes;
     ctx.stats["fixedStep"] = fixedStep_ ? 1.0 : 0.0;
@@ -82,6 +86,9 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     const bool spawn = generation < depth;
     auto defines = definesFor(in);
     if (generation > 0) defines["RAY_INPUT"] = "1";
+    // Every pass's shadow rays keep to llvmpipe's loop limit, as the Raycaster's do.
+    const std::optional<int> loopBudget = shadowLoopBudget(ctx, in);
+    if (loopBudget) defines["LOOP_BUDGET"] = "1";
     if (spawn) {
         defines["RAY_SPAWN"] = "1";
         // Its rays look for their hit in every brick they pass (raycaster.frag).
@@ -102,6 +109,11 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     setUniforms(*program, in);
     frame.set(*program, rt);
     bindInputs(in);
+    if (loopBudget) {
+        program->setUniform("loopBudget", *loopBudget);
+        resetCounter64(loopLimitCounter_, 1);  // binding 1 in raycaster.frag
+        loopBudgeted_ = true;
+    }
     if (generation > 0) {
         const Generation& g = generations_[std::size_t(generation)];
         g.rays[std::size_t(2 * kind)]->bind(0);
@@ -159,6 +171,7 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     VertexArray::unbind();
     RenderTarget::deactivate();
     ++passes;
+    if (loopBudget) loopLimitPixels_ += readCounter64(*loopLimitCounter_);
     // Rendering into a texture and then sampling it needs no barrier (only image stores do).
     if (!spawn) return;
     if (reflect) trace(ctx, in, frame, generation + 1, 0, passes);

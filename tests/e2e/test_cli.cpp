@@ -259,6 +259,13 @@ TEST(CliTest, ShadowRaysPastLlvmpipesLoopLimitAreReported) {
     EXPECT_EQ(std::stod(m[1].str()), 0.0) << plain.out;
     EXPECT_FALSE(contains(plain.out, "lucent run: warning")) << plain.out;
     EXPECT_TRUE(contains(plain.out, "\"warnings\":[]")) << plain.out;
+    // The RayTracer's passes keep to the same budget and report it the same way.
+    auto traced = runLucent("run " + network("raytrace-mri.xml") + " --size 48x48 --json --output " + quoted(dir) +
+                            " --set raytracer.shadows=alphaRays --set 'tf.keys=0 0 0 0 0; 0.05 1 1 1 0.004; 1 1 1 1 0.004'");
+    ASSERT_EQ(traced.exitCode, 0) << traced.out;
+    ASSERT_TRUE(std::regex_search(traced.out, m, std::regex("\"loopLimitPixels\":([0-9.e+]+)"))) << traced.out;
+    EXPECT_GT(std::stod(m[1].str()), 0.0) << traced.out;
+    EXPECT_TRUE(contains(traced.out, "lucent run: warning: 'raytracer' (RayTracer): ")) << traced.out;
     std::filesystem::remove_all(dir);
 }
 
