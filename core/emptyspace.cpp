@@ -252,7 +252,8 @@ double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ive
     return span > 0 ? double(empty) / double(span) : 0.0;
 }
 
-OccupancyCache::OccupancyCache(int brickSize) : brickSize_(std::max(1, brickSize)) {}
+OccupancyCache::OccupancyCache(int brickSize, bool octants)
+    : brickSize_(std::max(1, brickSize)), octants_(octants) {}
 OccupancyCache::~OccupancyCache() = default;
 
 std::vector<TextureBox> occupiedCover(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks,
@@ -305,50 +306,43 @@ void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const T
         }
         volume_ = volume;
         texture_.reset();
-        octants_.reset();
     }
     if (texture_ && keys_ == tf.keys() && iso_ == isoValue && margin_ == margin) return;
     keys_ = tf.keys();
     iso_ = isoValue;
     margin_ = margin;
-    occupied_ = brickOccupancy(*ranges_, tf, isoValue, margin);
-    octantsStale_ = true;
-    const std::vector<std::uint8_t>& occupied = occupied_;
+    const std::vector<std::uint8_t> occupied = brickOccupancy(*ranges_, tf, isoValue, margin);
     interiorEmpty_ = lucent::interiorEmptyFraction(occupied, ranges_->bricks);
-    const std::vector<std::uint8_t> distance = emptyDistance(occupied, ranges_->bricks);
     cover_ = occupiedCover(occupied, ranges_->bricks, ranges_->brickSize, volume->dims());
     coverReady_ = cover_.size() <= kMaxCoverBoxes;
     if (!coverReady_) cover_.clear();
-    masks_.assign(occupied.size(), 0xff);
+    std::vector<std::uint8_t> masks(occupied.size(), 0xff);
     if (subRanges_)
-        masks_ = subBrickMasks(brickOccupancy(*subRanges_, tf, isoValue, margin), subRanges_->bricks,
-                               ranges_->bricks);
-    const std::vector<std::uint8_t>& masks = masks_;
-    std::vector<std::uint8_t> texels(2 * occupied.size());
-    for (std::size_t k = 0; k < occupied.size(); ++k) {
-        texels[2 * k] = distance[k];
-        texels[2 * k + 1] = masks[k];
+        masks = subBrickMasks(brickOccupancy(*subRanges_, tf, isoValue, margin), subRanges_->bricks,
+                              ranges_->bricks);
+    glm::ivec3 size = ranges_->bricks;
+    GLenum internal = GL_RG8, format = GL_RG;
+    std::vector<std::uint8_t> texels;
+    if (octants_) {
+        // Two RGBA8 texels per brick along x (octantTexels).
+        texels = octantTexels(octantDistances(occupied, ranges_->bricks), masks);
+        size.x *= 2;
+        internal = GL_RGBA8;
+        format = GL_RGBA;
+    } else {
+        const std::vector<std::uint8_t> distance = emptyDistance(occupied, ranges_->bricks);
+        texels.resize(2 * occupied.size());
+        for (std::size_t k = 0; k < occupied.size(); ++k) {
+            texels[2 * k] = distance[k];
+            texels[2 * k + 1] = masks[k];
+        }
     }
     if (!texture_) {
-        texture_ = std::make_shared<Texture3D>(ranges_->bricks, GL_RG8, GL_RG, GL_UNSIGNED_BYTE,
-                                               texels.data());
+        texture_ = std::make_shared<Texture3D>(size, internal, format, GL_UNSIGNED_BYTE, texels.data());
         texture_->setFilter(GL_NEAREST, GL_NEAREST);
     } else {
-        texture_->upload(GL_RG, GL_UNSIGNED_BYTE, texels.data());
+        texture_->upload(format, GL_UNSIGNED_BYTE, texels.data());
     }
-}
-
-void OccupancyCache::updateOctants() {
-    if (!texture_ || (octants_ && !octantsStale_)) return;
-    const std::vector<std::uint8_t> texels = octantTexels(octantDistances(occupied_, ranges_->bricks), masks_);
-    const glm::ivec3 size(2 * ranges_->bricks.x, ranges_->bricks.y, ranges_->bricks.z);
-    if (!octants_) {
-        octants_ = std::make_shared<Texture3D>(size, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-        octants_->setFilter(GL_NEAREST, GL_NEAREST);
-    } else {
-        octants_->upload(GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-    }
-    octantsStale_ = false;
 }
 
 bool OccupancyCache::skipEndsOnly(const std::string& mode) const {
@@ -359,8 +353,7 @@ bool OccupancyCache::skipEndsOnly(const std::string& mode) const {
 void OccupancyCache::bind(Program& program) const {
     if (!texture_) return;
     program.setUniform("brickSize", float(ranges_->brickSize));
-    texture_->bind(15);
-    if (octantsReady()) octants_->bind(14);
+    texture_->bind(octants_ ? 14 : 15);
 }
 
 }  // namespace lucent

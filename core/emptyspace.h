@@ -111,24 +111,23 @@ inline constexpr double kEndsOnlyInteriorEmpty = 0.2;
 /// volume), and the RG8 occupancy texture, per brick its emptyDistance (r) and its
 /// subBrickMasks (g), re-made only when the transfer function's keys or the iso value change
 /// (a camera or light move re-uses it). A brick size of 1 has no sub-bricks (g: all set).
-/// Needs a current GL context.
+/// With `octants` it holds the octant texture (octantTexels, 8 bytes per brick) in place of
+/// the RG8 one, for shaders whose jumps all read it (SKIP_OCTANTS: emptyOctant, emptyAhead,
+/// skipEmptyEnds; the Raycaster and the RayTracer). Needs a current GL context.
 class OccupancyCache {
 public:
-    explicit OccupancyCache(int brickSize = kDefaultBrickSize);
+    explicit OccupancyCache(int brickSize = kDefaultBrickSize, bool octants = false);
     ~OccupancyCache();
     /// Brings the occupancy up to date for this volume, transfer function, iso value and
     /// margin (brickOccupancy's: widen it where samples read values less exactly than the
     /// volume texture holds them).
     void update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
                 double isoValue = -1.0, double margin = 1e-4);
-    /// Makes the octant texture of the current occupancy too (octantTexels; SKIP_OCTANTS in
-    /// lib/emptyspace.glsl: emptyOctant, emptyAhead, skipEmptyEnds), 8 bytes per brick. Only
-    /// after update; kept, and re-made with the occupancy, from then on.
-    void updateOctants();
-    /// Binds the occupancy to unit 15 (the octant distances, where made, to unit 14) and sets
-    /// `brickSize`, as lib/emptyspace.glsl reads them.
+    /// Binds the occupancy to unit 15 (the octant texture to unit 14) and sets `brickSize`, as
+    /// lib/emptyspace.glsl reads them.
     void bind(Program& program) const;
-    bool octantsReady() const { return octants_ != nullptr && !octantsStale_; }
+    /// Whether the texture is the octant texture, and made (define SKIP_OCTANTS).
+    bool octantsReady() const { return octants_ && texture_ != nullptr; }
     bool ready() const { return texture_ != nullptr; }
     /// interiorEmptyFraction of the current occupancy.
     double interiorEmptyFraction() const { return interiorEmpty_; }
@@ -145,11 +144,8 @@ private:
     std::weak_ptr<const Volume> volume_;
     std::unique_ptr<BrickRanges> ranges_;
     std::unique_ptr<BrickRanges> subRanges_;  // half the brick edge (even brick sizes)
+    bool octants_;                       // texture_ is the octant texture, not the RG8 one
     std::shared_ptr<Texture3D> texture_;
-    std::shared_ptr<Texture3D> octants_;
-    std::vector<std::uint8_t> occupied_;  // brickOccupancy and subBrickMasks, for updateOctants
-    std::vector<std::uint8_t> masks_;
-    bool octantsStale_ = true;             // occupied_ changed since octants_ was made
     std::vector<TFKey> keys_;
     double iso_ = -1.0;
     double margin_ = 0.0;

@@ -241,9 +241,6 @@ void Raycaster::updateOccupancy(const Inputs& in) {
     if (in.gradients && in.gradients->carriesValue && shading.get() != "none")
         margin += double(in.gradients->valueError) * std::abs(volumeTextureToTF(*in.volume).x);
     occupancy_.update(in.volume, *in.tf, skipIsoValue(), margin);
-    // Every brick jump of ours reads the octant texture (SKIP_OCTANTS): one inlined fetch
-    // where the RG8 occupancy's is a call (docs/performance.md).
-    occupancy_.updateOctants();
 }
 
 namespace {

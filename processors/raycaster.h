@@ -168,7 +168,9 @@ protected:
 
     std::unique_ptr<Buffer> sampleCounter_;
     std::unique_ptr<Buffer> loopLimitCounter_;  // LOOP_BUDGET: pixels whose shadow rays ran out
-    OccupancyCache occupancy_;
+    /// Every brick jump of ours reads the octant texture (SKIP_OCTANTS): one inlined fetch
+    /// where the RG8 occupancy's is a call (docs/performance.md).
+    OccupancyCache occupancy_{kDefaultBrickSize, true};
     std::unique_ptr<VertexArray> empty_;
     std::shared_ptr<RenderTarget> target_;
     // The pixels the last pass may have left other than the background (its ScreenCover:

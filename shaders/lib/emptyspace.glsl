@@ -7,7 +7,9 @@
 #include "lib/box.glsl"
 #include "lib/hoisting.glsl"
 
+#ifndef SKIP_OCTANTS  // the octant texture replaces it (below)
 layout(binding = 15) uniform sampler3D occupancy;  // RG8 per brick: distance, sub-brick bits
+#endif
 uniform float brickSize;                           // voxels per brick edge
 
 // volumeDims and brickSize, read once per invocation by
@@ -29,6 +31,7 @@ void beginEmptySpace() {
     emptyPerSubBrick = 1.0 / emptySubBrickSize;
 }
 
+#ifndef SKIP_OCTANTS
 // Whether texture position p lies in empty space, and then a box [lo, hi] (texture space)
 // around it that is empty, for the ray to jump to where it leaves it. The occupancy holds per
 // brick (core/emptyspace.h, OccupancyCache):
@@ -60,11 +63,12 @@ bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
     hi = (d > 0.0 ? cell + (reach + 1.0) : subLo + 0.5) * emptyBrickExtent;
     return d > 0.0 || subEmpty;
 }
+#endif
 
 #ifdef SKIP_OCTANTS
 // The bricks' octant distances and sub-brick bits in one RGBA8 texture, two texels per brick
-// along x (OccupancyCache::updateOctants, octantTexels in core/emptyspace.h): the jumps of
-// skipEmptyEnds and emptyAhead read nothing else. One fetch, which llvmpipe inlines for
+// along x (OccupancyCache with octants, octantTexels in core/emptyspace.h), in place of the
+// RG8 occupancy: the jumps of skipEmptyEnds and emptyAhead read nothing else. One fetch, which llvmpipe inlines for
 // RGBA8 (the RG8 occupancy's is a call), gives a jump both the distance and the sub-bricks.
 layout(binding = 14) uniform sampler3D octantDistance;
 
@@ -153,6 +157,7 @@ int lastSampleInBrick(float leave, int i, int n) {
     return max(int(ceil(clamp(leave - 0.5, 0.0, float(n)))) - 1, i);
 }
 
+#ifndef SKIP_OCTANTS
 // The first of the samples [0, n) of a ray at start + dir (i + 0.5) / perUnit that lies in an
 // occupied brick, n where none does: the empty bricks jumped over box by box (emptyRegion).
 // `ray` is boxRay(start, dir).
@@ -171,6 +176,7 @@ int skipEmptyFrontAlong(BoxRay ray, vec3 start, vec3 dir, int n, float perUnit) 
 int skipEmptyFront(vec3 start, vec3 dir, int n, float perUnit) {
     return skipEmptyFrontAlong(boxRay(start, dir), start, dir, n, perUnit);
 }
+#endif
 
 // Narrows the samples [first, end) of a ray of n samples at start + dir (i + 0.5) / perUnit
 // (perUnit = n where the samples divide the ray evenly) to those from the first to the last

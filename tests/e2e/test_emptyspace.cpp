@@ -503,9 +503,8 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
         volume->setVoxel(v.x, v.y, v.z, 255);
     TransferFunction tf;
     tf.setKeys({{0.0f, {1, 1, 1, 0}}, {0.5f, {1, 1, 1, 0}}, {0.6f, {1, 1, 1, 1}}, {1.0f, {1, 1, 1, 1}}});
-    OccupancyCache cache;
+    OccupancyCache cache(kDefaultBrickSize, true);
     cache.update(volume, tf);
-    cache.updateOctants();
     ASSERT_TRUE(cache.octantsReady());
     const BrickRanges bricks = computeBrickRanges(*volume, 4), subs = computeBrickRanges(*volume, 2);
     const std::vector<std::uint8_t> occupied = brickOccupancy(bricks, tf), subOccupied = brickOccupancy(subs, tf);
