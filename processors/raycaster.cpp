@@ -256,7 +256,7 @@ void Raycaster::warnLongRays(ProcessContext& ctx, const Inputs& in) const {
     // limiter counts a SIMD group's iterations, and every primary step can add forced
     // iterations of the loops inside it (a loop whose lanes are all off still runs once):
     // four per sample are reserved, as for the shadow rays' budget.
-    const double longest = primaryRaySamples(in);
+    const double longest = diagonalSamples(in, samplingRate.get());
     if (onLlvmpipe(ctx) && 4.0 * longest > double(kLlvmpipeLoopLimit))
         ctx.warnings.push_back("the longest rays take up to " + std::to_string(std::int64_t(longest)) +
                                " samples, which with the loops inside each step may pass llvmpipe's limit of " +
@@ -276,22 +276,28 @@ void Raycaster::reportLoopLimit(ProcessContext& ctx, std::uint64_t pixels) const
             "shadowSamplingRate or samplingRate, or use a shadow volume)");
 }
 
-double Raycaster::primaryRaySamples(const Inputs& in) const {
+double Raycaster::diagonalSamples(const Inputs& in, float rate) const {
     // The longest ray crosses the volume's diagonal; the partial step and rounding add two.
-    return std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(samplingRate.get())) + 2.0;
+    return std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(rate)) + 2.0;
 }
+
+void Raycaster::armLoopBudget(Program& program, int budget) {
+    program.setUniform("loopBudget", budget);
+    resetCounter64(loopLimitCounter_, 1);  // binding 1 in raycaster.frag
+}
+
+std::uint64_t Raycaster::loopLimitPixels() const { return readCounter64(*loopLimitCounter_); }
 
 std::optional<int> Raycaster::shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const {
     const std::string& mode = shadows.get();
     if (shading.get() == "none" || (mode != "opaqueRays" && mode != "alphaRays")) return std::nullopt;
     if (!onLlvmpipe(ctx)) return std::nullopt;
     // The worst case: every sample of the longest ray shaded, each with a shadow ray along
-    // the volume's diagonal. Each loop iteration moves a ray on by a sample, but for the one
-    // at which a search stops; the primary ray's loops are reserved four times over, with
-    // room for loops the compiler may leave rolled (lib/shadowrays.glsl counts the same way).
-    const double primary = primaryRaySamples(in);
-    const double shadow =
-        std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(shadowSamplingRate.get())) + 2.0;
+    // the volume's diagonal, of at most twice its samples plus 3 iterations, as
+    // lib/shadowrays.glsl counts them. Each primary step is reserved four iterations: its own
+    // and the forced ones of the loops inside it (a loop whose lanes are all off runs once).
+    const double primary = diagonalSamples(in, samplingRate.get());
+    const double shadow = diagonalSamples(in, shadowSamplingRate.get());
     const double reserve = 4.0 * primary + 1024.0;
     if (reserve + primary * 2.0 * (shadow + 3.0) <= double(kLlvmpipeLoopLimit)) return std::nullopt;
     return int(std::max(0.0, double(kLlvmpipeLoopLimit) - reserve));
@@ -326,10 +332,7 @@ void Raycaster::process(ProcessContext& ctx) {
     setUniforms(*program, in);
     bindInputs(in);
     resetSampleCounter();
-    if (loopBudget) {
-        program->setUniform("loopBudget", *loopBudget);
-        resetCounter64(loopLimitCounter_, 1);  // binding 1 in raycaster.frag
-    }
+    if (loopBudget) armLoopBudget(*program, *loopBudget);
 
     // Where the entry points come from the box's projection (EntryExitPoints), the pass covers
     // only the rectangle around it; the pixels beyond hold the background and the far depth.
@@ -381,7 +384,7 @@ void Raycaster::process(ProcessContext& ctx) {
     drawDepthWritingPass(*target_, *program, *empty_, rects);
     readSampleCounter(ctx);
     warnLongRays(ctx, in);
-    if (loopBudget) reportLoopLimit(ctx, readCounter64(*loopLimitCounter_));
+    if (loopBudget) reportLoopLimit(ctx, loopLimitPixels());
     reportSkipping(ctx, skipsEndsOnly());
     image.setData(target_);
 }

@@ -154,13 +154,18 @@ protected:
     /// at the rays' ends only) of this frame, when skipping.
     void reportSkipping(ProcessContext& ctx, bool endsOnly) const;
     /// Makes the occupancy of the bricks for this frame's volume and transfer function
-    /// (OccupancyCache: a camera move re-uses it), bound to unit 15 by setUniforms.
+    /// (OccupancyCache: a camera move re-uses it; its octant texture bound to unit 14 by
+    /// setUniforms).
     void updateOccupancy(const Inputs& in);
     /// Where llvmpipe's loop limit could cut a pixel's shadow rays short (lib/shadowrays.glsl,
     /// LOOP_BUDGET): the loop iterations the shadow rays may take, else nothing.
     std::optional<int> shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const;
-    /// The most samples a primary ray can take (along the volume's diagonal).
-    double primaryRaySamples(const Inputs& in) const;
+    /// The most samples a ray at `rate` can take (along the volume's diagonal).
+    double diagonalSamples(const Inputs& in, float rate) const;
+    /// Sets LOOP_BUDGET's uniform and zeroes its pixel counter (SSBO 1) for a pass;
+    /// loopLimitPixels reads the counter after it.
+    void armLoopBudget(Program& program, int budget);
+    std::uint64_t loopLimitPixels() const;
     /// A warning where the longest rays may pass llvmpipe's loop limit on their own.
     void warnLongRays(ProcessContext& ctx, const Inputs& in) const;
     /// The statistic loopLimitPixels, and a warning where it is not 0.

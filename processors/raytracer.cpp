@@ -110,8 +110,7 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     frame.set(*program, rt);
     bindInputs(in);
     if (loopBudget) {
-        program->setUniform("loopBudget", *loopBudget);
-        resetCounter64(loopLimitCounter_, 1);  // binding 1 in raycaster.frag
+        armLoopBudget(*program, *loopBudget);
         loopBudgeted_ = true;
     }
     if (generation > 0) {
@@ -171,7 +170,7 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     VertexArray::unbind();
     RenderTarget::deactivate();
     ++passes;
-    if (loopBudget) loopLimitPixels_ += readCounter64(*loopLimitCounter_);
+    if (loopBudget) loopLimitPixels_ += loopLimitPixels();
     // Rendering into a texture and then sampling it needs no barrier (only image stores do).
     if (!spawn) return;
     if (reflect) trace(ctx, in, frame, generation + 1, 0, passes);

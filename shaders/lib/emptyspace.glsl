@@ -1,8 +1,8 @@
 // Empty-space skipping (core/emptyspace.h, docs/performance.md): the occupancy of the
 // bricks of brickSize^3 voxels and of their sub-bricks (emptyRegion). Needs `volumeDims`.
-// The Raycaster, the RayTracer, the ShadowMapper, the ShadowVolume and the DeepShadowMapper
-// bind the occupancy to unit 15 when their `emptySpaceSkipping` is on (define SKIP_EMPTY;
-// OccupancyCache::bind).
+// The ShadowMapper, the ShadowVolume and the DeepShadowMapper bind the occupancy to unit 15
+// when their `emptySpaceSkipping` is on (define SKIP_EMPTY; OccupancyCache::bind); the
+// Raycaster and the RayTracer bind the octant texture to unit 14 instead (SKIP_OCTANTS).
 #pragma once
 #include "lib/box.glsl"
 #include "lib/hoisting.glsl"
@@ -19,7 +19,7 @@ float emptyBrickSize = 0.0;
 vec3 emptyBrickExtent = vec3(0.0);  // a brick's edges in texture space
 vec3 emptyLastVoxel = vec3(0.0);     // volumeDims - 1
 float emptySubBrickSize = 0.0;       // half a brick's edge, in voxels
-float emptyPerBrick = 0.0;           // 1 / emptyBrickSize, for emptyRegion's multiplications
+float emptyPerBrick = 0.0;           // 1 / emptyBrickSize, for brickAt's multiplications
 float emptyPerSubBrick = 0.0;        // 1 / emptySubBrickSize
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
@@ -29,6 +29,22 @@ void beginEmptySpace() {
     emptySubBrickSize = 0.5 * emptyBrickSize;
     emptyPerBrick = 1.0 / emptyBrickSize;
     emptyPerSubBrick = 1.0 / emptySubBrickSize;
+}
+
+// The brick that holds texture position p (cell, in bricks), p's sub-brick within it (sub:
+// 0 or 1 per axis) and that sub-brick's bit in the brick's mask (x + 2y + 4z).
+void brickAt(vec3 p, out vec3 cell, out vec3 sub, out int bit) {
+    // The voxel clamped both ways, as the texture's edge clamp reads it: a point may lie on
+    // the far face (p dims = dims) or a rounding error outside the box, and must count as in
+    // the last voxel's brick and sub-brick (a sub-brick past the volume holds no bit).
+    vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyLastVoxel);
+    // floor(voxel / size) for the integer voxel by a multiplication: with an integer size,
+    // (voxel + 0.5) / size lies at least 0.5 / size from every integer, far more than the
+    // reciprocal's rounding. (Sub-bricks exist for even brick sizes only, so their size is an
+    // integer too; odd bricks have every sub-brick bit set.)
+    cell = floor((voxel + 0.5) * emptyPerBrick);
+    sub = floor((voxel + 0.5) * emptyPerSubBrick) - 2.0 * cell;
+    bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
 }
 
 #ifndef SKIP_OCTANTS
@@ -42,20 +58,11 @@ void beginEmptySpace() {
 // The box may reach beyond the volume, where no ray samples. The bricks' and the sub-bricks'
 // one-voxel apron covers the rounding at the box's faces.
 bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
-    // The voxel clamped both ways, as the texture's edge clamp reads it: a point may lie on
-    // the far face (p dims = dims) or a rounding error outside the box, and must count as in
-    // the last voxel's brick and sub-brick (a sub-brick past the volume holds no bit).
-    vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyLastVoxel);
-    // floor(voxel / size) for the integer voxel by a multiplication: with an integer size,
-    // (voxel + 0.5) / size lies at least 0.5 / size from every integer, far more than the
-    // reciprocal's rounding. (Sub-bricks exist for even brick sizes only, so their size is an
-    // integer too; odd bricks have every sub-brick bit set.)
-    vec3 cell = floor((voxel + 0.5) * emptyPerBrick);
+    vec3 cell, sub;
+    int bit;
+    brickAt(p, cell, sub, bit);
     vec2 texel = texelFetch(occupancy, ivec3(cell), 0).rg * 255.0;  // k / 255 * 255 is k again
     float d = texel.r;
-    // The sub-brick of p within its brick (0 or 1 per axis).
-    vec3 sub = floor((voxel + 0.5) * emptyPerSubBrick) - 2.0 * cell;
-    int bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
     bool subEmpty = ((int(texel.g + 0.5) >> bit) & 1) == 0;  // rounded, not truncated
     float reach = max(d - 1.0, 0.0);
     vec3 subLo = cell + 0.5 * sub;
@@ -68,8 +75,9 @@ bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
 #ifdef SKIP_OCTANTS
 // The bricks' octant distances and sub-brick bits in one RGBA8 texture, two texels per brick
 // along x (OccupancyCache with octants, octantTexels in core/emptyspace.h), in place of the
-// RG8 occupancy: the jumps of skipEmptyEnds and emptyAhead read nothing else. One fetch, which llvmpipe inlines for
-// RGBA8 (the RG8 occupancy's is a call), gives a jump both the distance and the sub-bricks.
+// RG8 occupancy: the jumps of skipEmptyEnds and emptyAhead read nothing else. One fetch,
+// which llvmpipe inlines for RGBA8 (the RG8 occupancy's is a call), gives a jump both the
+// distance and the sub-bricks.
 layout(binding = 14) uniform sampler3D octantDistance;
 
 // Which texel and channel of a brick a ray reads for the octant its direction points into
@@ -100,14 +108,13 @@ OctantRay octantRay(vec3 dir) {
 // with the brick in its corner, reaching into the octant, is empty. An occupied brick holds
 // its sub-brick bits in every channel (low half in x and y, high half in z and w), below 16.
 bool emptyOctant(vec3 p, int texel, vec4 channel, bvec3 up, out vec3 lo, out vec3 hi) {
-    vec3 voxel = clamp(floor(p * emptyDims), vec3(0.0), emptyLastVoxel);  // as emptyRegion
-    vec3 cell = floor((voxel + 0.5) * emptyPerBrick);
+    vec3 cell, sub;
+    int bit;
+    brickAt(p, cell, sub, bit);
     ivec3 c = ivec3(cell);
     // k / 255 * 255 is k again, and the one-hot channel adds zeros.
     vec4 t = texelFetch(octantDistance, ivec3(2 * c.x + texel, c.y, c.z), 0) * 255.0;
     float d = dot(t, channel) - 127.0;
-    vec3 sub = floor((voxel + 0.5) * emptyPerSubBrick) - 2.0 * cell;
-    int bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
     int mask = int(t.x + 0.5) | (int(t.z + 0.5) << 4);
     bool subEmpty = ((mask >> bit) & 1) == 0;
     vec3 subLo = cell + 0.5 * sub;
@@ -155,6 +162,14 @@ bool emptyAhead(JumpRay r, vec3 p, out vec3 lo, out vec3 hi) {
 // it at a huge parameter. Every jump (the rays' loops, skipEmptyEnds) goes through here.
 int lastSampleInBrick(float leave, int i, int n) {
     return max(int(ceil(clamp(leave - 0.5, 0.0, float(n)))) - 1, i);
+}
+
+// The search from a ray's end (skipEmptyEnds), whose sample end - 1 lies in the empty box
+// [lo, hi]: the new end, the first of the samples (k at (k + 0.5) / perUnit, n of them) from
+// where the ray enters the box, at most end - 1 and at least `bound`.
+int firstSampleInBox(BoxRay ray, vec3 lo, vec3 hi, float perUnit, int n, int end, int bound) {
+    float enter = clamp(boxEntry(ray, lo, hi) * perUnit - 0.5, -1.0, float(n));
+    return max(min(int(floor(enter)) + 1, end - 1), bound);
 }
 
 #ifndef SKIP_OCTANTS
@@ -211,8 +226,7 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
         }
         if (back) {
             if (backEmpty) {
-                float enter = clamp(boxEntry(ray, backLo, backHi) * perUnit - 0.5, -1.0, float(n));
-                end = max(min(int(floor(enter)) + 1, end - 1), before);
+                end = firstSampleInBox(ray, backLo, backHi, perUnit, n, end, before);
             } else {
                 back = false;
             }
@@ -229,8 +243,7 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
         vec3 lo, hi;
         if (!emptyRegion(start + dir * ((float(end - 1) + 0.5) * sampleStep), lo, hi)) break;
         // And every sample from where it enters the empty box.
-        float enter = clamp(boxEntry(ray, lo, hi) * perUnit - 0.5, -1.0, float(n));
-        end = max(min(int(floor(enter)) + 1, end - 1), first);
+        end = firstSampleInBox(ray, lo, hi, perUnit, n, end, first);
     }
 #endif
 }

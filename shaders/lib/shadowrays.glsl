@@ -24,13 +24,13 @@ vec3 shadowDims = vec3(0.0);
 // 65535 iterations (Mesa's gallivm loop limiter; docs/performance.md, "llvmpipe's loop
 // limit"): the lanes then do nothing more, and the pixel comes out wrong. A pixel's shadow
 // rays can take it there (a faint transfer function: hundreds of shaded samples, each with a
-// shadow ray through the volume). With LOOP_BUDGET (the Raycaster on llvmpipe, where the
-// worst case reaches the limit) the shadow rays count their iterations, and a ray that could
-// pass loopBudget is not cast: its sample keeps the last ray's visibility, and the pixel
-// counts in the statistic loopLimitPixels.
+// shadow ray through the volume). With LOOP_BUDGET (the Raycaster's and the RayTracer's
+// passes on llvmpipe, where the worst case reaches the limit) the shadow rays count their
+// iterations, and a ray that could pass loopBudget is not cast: its sample keeps the last
+// ray's visibility, and the pixel counts in the statistic loopLimitPixels.
 uniform int loopBudget;  // 65535 less what the primary ray's own loops may take
 int rayLoopBudget = 0;
-int loopIterations = 0;  // the shadow rays' loop iterations so far (a bound)
+int loopIterations = 0;  // this lane's shadow-ray loop iterations so far, with slack (below)
 bool loopBudgetExceeded = false;
 float loopLastVisibility = 1.0;
 #endif

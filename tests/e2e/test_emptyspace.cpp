@@ -27,6 +27,30 @@
 namespace lucent::test {
 namespace {
 
+/// Runs the compute shader `name` of tests/data/shaders (16 invocations a group, uniforms
+/// volumeDims and count, the points at SSBO 1, its output at SSBO 2) over `points` with the
+/// occupancy of `cache` bound, and returns the `outFloats` floats it wrote.
+std::vector<float> runPointShader(ShaderManager& shaders, const char* name, const OccupancyCache& cache,
+                                  glm::vec3 dims, const std::vector<glm::vec4>& points, std::size_t outFloats) {
+    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
+    in.setData(points.size() * sizeof(glm::vec4), points.data());
+    out.setData(outFloats * sizeof(float), nullptr);
+    ProgramSpec spec;
+    spec.compute = name;
+    auto program = shaders.program(spec);
+    program->use();
+    program->setUniform("volumeDims", dims);
+    program->setUniform("count", int(points.size()));
+    cache.bind(*program);
+    in.bindBase(1);
+    out.bindBase(2);
+    program->dispatch(GLuint((points.size() + 15) / 16));
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<float> got(outFloats);
+    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(float)), got.data());
+    return got;
+}
+
 /// A 46^3 binary volume, opaque (255) on voxels 12-31 along every axis: a block whose faces
 /// lie on faces of 4^3 bricks (bricks 3-7), in a volume that ends in a partial brick.
 std::shared_ptr<Volume> blockOnBrickFaces() {
@@ -460,22 +484,8 @@ TEST(EmptySpaceSkipping, PointsOnTheFarFaceBelongToTheLastVoxel) {
     };
     std::vector<glm::vec4> points;
     for (const Query& q : queries) points.push_back(glm::vec4(q.p, 0.0f));
-    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
-    in.setData(points.size() * sizeof(glm::vec4), points.data());
-    out.setData(points.size() * sizeof(float), nullptr);
-    ProgramSpec spec;
-    spec.compute = "emptyregion.comp";
-    auto program = shaders.program(spec);
-    program->use();
-    program->setUniform("volumeDims", glm::vec3(6.0f));
-    program->setUniform("count", int(points.size()));
-    cache.bind(*program);
-    in.bindBase(1);
-    out.bindBase(2);
-    program->dispatch(1);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<float> got(points.size());
-    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(float)), got.data());
+    const std::vector<float> got = runPointShader(shaders, "emptyregion.comp", cache, glm::vec3(6.0f), points,
+                                                  points.size());
     for (std::size_t k = 0; k < queries.size(); ++k)
         EXPECT_EQ(got[k], queries[k].empty) << "point " << k << " (" << queries[k].p.x << ", "
                                             << queries[k].p.y << ", " << queries[k].p.z << ")";
@@ -495,9 +505,7 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
                            std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
     const glm::ivec3 dims(26, 23, 21);
     auto volume = std::make_shared<Volume>(dims, VoxelType::UInt8);
-    for (int z = 0; z < dims.z; ++z)
-        for (int y = 0; y < dims.y; ++y)
-            for (int x = 0; x < dims.x; ++x) volume->setVoxel(x, y, z, 0);
+    std::fill_n(volume->as<std::uint8_t>(), volume->voxelCount(), std::uint8_t(0));
     for (glm::ivec3 v : {glm::ivec3(3, 4, 5), glm::ivec3(17, 9, 2), glm::ivec3(12, 20, 15), glm::ivec3(25, 0, 20),
                          glm::ivec3(9, 9, 9), glm::ivec3(10, 9, 9)})
         volume->setVoxel(v.x, v.y, v.z, 255);
@@ -528,22 +536,12 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
     std::uint32_t seed = 12345;
     const auto next = [&] { seed = seed * 1664525u + 1013904223u; return float(seed >> 8) / float(1 << 24); };
     for (int k = 0; k < 400; ++k) points.push_back(glm::vec4(next(), next(), next(), float(k % 8)));
-    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
-    in.setData(points.size() * sizeof(glm::vec4), points.data());
-    out.setData(2 * points.size() * sizeof(glm::vec4), nullptr);
-    ProgramSpec spec;
-    spec.compute = "emptyoctant.comp";
-    auto program = shaders.program(spec);
-    program->use();
-    program->setUniform("volumeDims", glm::vec3(dims));
-    program->setUniform("count", int(points.size()));
-    cache.bind(*program);
-    in.bindBase(1);
-    out.bindBase(2);
-    program->dispatch(GLuint((points.size() + 15) / 16));
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    // Two vec4 per point: (empty, lo) and (hi, 0).
+    const std::vector<float> raw =
+        runPointShader(shaders, "emptyoctant.comp", cache, glm::vec3(dims), points, 8 * points.size());
     std::vector<glm::vec4> got(2 * points.size());
-    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(glm::vec4)), got.data());
+    for (std::size_t k = 0; k < got.size(); ++k)
+        got[k] = glm::vec4(raw[4 * k], raw[4 * k + 1], raw[4 * k + 2], raw[4 * k + 3]);
     int empties = 0, cubes = 0;
     for (std::size_t k = 0; k < points.size(); ++k) {
         const glm::vec3 p(points[k]);
