@@ -7,8 +7,15 @@
 #include "lib/box.glsl"
 #include "lib/hoisting.glsl"
 
-#ifndef SKIP_OCTANTS  // the octant texture replaces it (below)
+#ifndef SKIP_OCTANTS
 layout(binding = 15) uniform sampler3D occupancy;  // RG8 per brick: distance, sub-brick bits
+#else
+// The bricks' octant distances and sub-brick bits in one RGBA8 texture, two texels per brick
+// along x (OccupancyCache with octants, octantTexels in core/emptyspace.h), in place of the
+// RG8 occupancy: the jumps of skipEmptyEnds and emptyAhead read nothing else. One fetch,
+// which llvmpipe inlines for RGBA8 (the RG8 occupancy's is a call), gives a jump both the
+// distance and the sub-bricks.
+layout(binding = 14) uniform sampler3D octantDistance;
 #endif
 uniform float brickSize;                           // voxels per brick edge
 
@@ -21,6 +28,10 @@ vec3 emptyLastVoxel = vec3(0.0);     // volumeDims - 1
 float emptySubBrickSize = 0.0;       // half a brick's edge, in voxels
 float emptyPerBrick = 0.0;           // 1 / emptyBrickSize, for brickAt's multiplications
 float emptyPerSubBrick = 0.0;        // 1 / emptySubBrickSize
+vec3 emptyBrickScale = vec3(0.0);    // bricks per texture unit: volumeDims / brickSize
+#ifdef SKIP_OCTANTS
+vec3 emptyLastBrick = vec3(0.0);     // the octant texture's last brick per axis
+#endif
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
     emptyBrickSize = hoisted(brickSize);
@@ -29,6 +40,13 @@ void beginEmptySpace() {
     emptySubBrickSize = 0.5 * emptyBrickSize;
     emptyPerBrick = 1.0 / emptyBrickSize;
     emptyPerSubBrick = 1.0 / emptySubBrickSize;
+    emptyBrickScale = emptyDims * emptyPerBrick;
+#ifdef SKIP_OCTANTS
+    // The grid is the texture's own size (2 bricks.x, bricks.y, bricks.z): a brick size that
+    // does not divide the volume's dimensions exactly cannot reach past it.
+    ivec3 grid = textureSize(octantDistance, 0);
+    emptyLastBrick = hoisted(vec3(grid.x / 2, grid.y, grid.z) - 1.0);
+#endif
 }
 
 // The brick that holds texture position p (cell, in bricks), p's sub-brick within it (sub:
@@ -73,20 +91,14 @@ bool emptyRegion(vec3 p, out vec3 lo, out vec3 hi) {
 #endif
 
 #ifdef SKIP_OCTANTS
-// The bricks' octant distances and sub-brick bits in one RGBA8 texture, two texels per brick
-// along x (OccupancyCache with octants, octantTexels in core/emptyspace.h), in place of the
-// RG8 occupancy: the jumps of skipEmptyEnds and emptyAhead read nothing else. One fetch,
-// which llvmpipe inlines for RGBA8 (the RG8 occupancy's is a call), gives a jump both the
-// distance and the sub-bricks.
-layout(binding = 14) uniform sampler3D octantDistance;
-
 // Which texel and channel of a brick a ray reads for the octant its direction points into
 // (ahead) and for the one it comes from (behind: the search from its end). An axis the ray
 // does not move along counts as up ahead and down behind: the ray stays in the brick's slab
 // of it either way.
 struct OctantRay {
     int aheadTexel, behindTexel;       // 0: the octants of +x, 1: of -x
-    vec4 aheadChannel, behindChannel;  // one-hot: +y+z, -y+z, +y-z, -y-z
+    bvec2 aheadChannel, behindChannel; // the channel (y ? 1 : 0) + (z ? 2 : 0): x +y+z, y -y+z,
+                                       // z +y-z, w -y-z
     bvec3 aheadUp, behindUp;           // the octants' signs
 };
 
@@ -96,32 +108,68 @@ OctantRay octantRay(vec3 dir) {
     r.behindUp = not(r.aheadUp);
     r.aheadTexel = r.aheadUp.x ? 0 : 1;
     r.behindTexel = 1 - r.aheadTexel;
-    int k = (r.aheadUp.y ? 0 : 1) + (r.aheadUp.z ? 0 : 2);
-    r.aheadChannel = vec4(equal(ivec4(0, 1, 2, 3), ivec4(k)));
-    r.behindChannel = vec4(equal(ivec4(0, 1, 2, 3), ivec4(3 - k)));
+    r.aheadChannel = not(r.aheadUp.yz);
+    r.behindChannel = r.aheadUp.yz;
     return r;
+}
+
+// What the octant texture says of the brick at q, a position in brick units (texture position
+// times emptyBrickScale), for the octant read from `texel` and `channel` (OctantRay): the
+// brick (cell), q's sub-brick in it (sub: 0 or 1 per axis), the octant distance d (0 for an
+// occupied brick), and whether q lies in empty space: an empty brick, or an empty sub-brick
+// of an occupied one. A channel holds 127 + d for an empty brick of octant distance d: the
+// cube of d^3 bricks with the brick in its corner, reaching into the octant, is empty. An
+// occupied brick holds its sub-brick bits in every channel (low half in x and y, high half in
+// z and w), below 16.
+//
+// The brick and sub-brick come from q by floors, clamped to the grid (a point may lie on the
+// far face or a rounding error outside the box, and counts as in the last brick and
+// sub-brick there; emptyLastBrick): q's rounding may put a point a hair from a face into the
+// brick beyond, whose one-voxel apron holds it (core/emptyspace.h).
+struct OctantCell {
+    vec3 cell, sub;
+    float d;
+    bool empty;
+};
+
+OctantCell octantCell(vec3 q, int texel, bvec2 channel) {
+    OctantCell c;
+    c.cell = clamp(floor(q), vec3(0.0), emptyLastBrick);
+    c.sub = clamp(floor(2.0 * q) - 2.0 * c.cell, vec3(0.0), vec3(1.0));
+    ivec3 i = ivec3(c.cell);
+    // k / 255 * 255 is k again. The channel by two selects: a dot with a one-hot vector lay
+    // on the searches' chain of dependent jumps as four multiply-adds.
+    vec4 t = texelFetch(octantDistance, ivec3(2 * i.x + texel, i.y, i.z), 0) * 255.0;
+    vec2 pair = channel.x ? t.yw : t.xz;
+    c.d = (channel.y ? pair.y : pair.x) - 127.0;
+    int mask = int(t.x + 0.5) | (int(t.z + 0.5) << 4);
+    int bit = int(c.sub.x + 2.0 * c.sub.y + 4.0 * c.sub.z);
+    c.empty = c.d > 0.0 || ((mask >> bit) & 1) == 0;
+    return c;
+}
+
+// The face of c's empty box (its cube, or its sub-brick) that a ray of signs `up` leaves it
+// by (aheadFace, for the cube of the octant ahead) or enters it by (behindFace, for the cube
+// of the octant behind, which the search from the ray's end reads), per axis, in brick units.
+vec3 aheadFace(OctantCell c, bvec3 up) {
+    vec3 u = vec3(up);
+    return c.d > 0.0 ? c.cell + mix(vec3(1.0 - c.d), vec3(c.d), u) : c.cell + 0.5 * (c.sub + u);
+}
+
+vec3 behindFace(OctantCell c, bvec3 up) {
+    vec3 u = vec3(up);
+    return c.d > 0.0 ? c.cell + mix(vec3(c.d), vec3(1.0 - c.d), u) : c.cell + 0.5 * (c.sub + 1.0 - u);
 }
 
 // emptyRegion by the octant texture: whether p lies in empty space and then a box [lo, hi]
 // around it that is empty, for the octant of signs `up` (read from `texel` and `channel`).
-// A channel holds 127 + d for an empty brick of octant distance d: the cube of d^3 bricks
-// with the brick in its corner, reaching into the octant, is empty. An occupied brick holds
-// its sub-brick bits in every channel (low half in x and y, high half in z and w), below 16.
-bool emptyOctant(vec3 p, int texel, vec4 channel, bvec3 up, out vec3 lo, out vec3 hi) {
-    vec3 cell, sub;
-    int bit;
-    brickAt(p, cell, sub, bit);
-    ivec3 c = ivec3(cell);
-    // k / 255 * 255 is k again, and the one-hot channel adds zeros.
-    vec4 t = texelFetch(octantDistance, ivec3(2 * c.x + texel, c.y, c.z), 0) * 255.0;
-    float d = dot(t, channel) - 127.0;
-    int mask = int(t.x + 0.5) | (int(t.z + 0.5) << 4);
-    bool subEmpty = ((mask >> bit) & 1) == 0;
-    vec3 subLo = cell + 0.5 * sub;
-    vec3 cubeLo = mix(cell + 1.0 - d, cell, up);
-    lo = (d > 0.0 ? cubeLo : subLo) * emptyBrickExtent;
-    hi = (d > 0.0 ? cubeLo + d : subLo + 0.5) * emptyBrickExtent;
-    return d > 0.0 || subEmpty;
+bool emptyOctant(vec3 p, int texel, bvec2 channel, bvec3 up, out vec3 lo, out vec3 hi) {
+    OctantCell c = octantCell(p * emptyBrickScale, texel, channel);
+    vec3 subLo = c.cell + 0.5 * c.sub;
+    vec3 cubeLo = mix(c.cell + 1.0 - c.d, c.cell, up);
+    lo = (c.d > 0.0 ? cubeLo : subLo) * emptyBrickExtent;
+    hi = (c.d > 0.0 ? cubeLo + c.d : subLo + 0.5) * emptyBrickExtent;
+    return c.empty;
 }
 #endif
 
@@ -198,38 +246,54 @@ int skipEmptyFront(vec3 start, vec3 dir, int n, float perUnit) {
 // sample in an occupied brick (first = end: none): the empty bricks at both ends, jumped over
 // box by box from either end of the ray.
 void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, out int end) {
-    BoxRay ray = boxRay(start, dir);  // every jump is along it
     float sampleStep = 1.0 / perUnit;
 #ifdef SKIP_OCTANTS
-    // Both searches in one loop, by the octant texture (emptyOctant, the cubes ahead of the
-    // search). Each search is a chain of dependent jumps whose time is latency: two
-    // independent chains in one loop take about the longer one's jumps instead of the sum.
-    // The result is the sequential searches' below: the search from the end never passes an
-    // occupied sample, so the front's bound on it only matters where none is (then both end
-    // at n).
+    // Both searches in one loop, by the octant texture (octantCell, the cubes ahead of the
+    // front search and behind the back one). Each search is a chain of dependent jumps whose
+    // time is latency: two independent chains in one loop take about the longer one's jumps
+    // instead of the sum. The result is the sequential searches' below: the search from the
+    // end never passes an occupied sample, so the front's bound on it only matters where none
+    // is (then both end at n).
+    //
+    // Every step of the chains is in brick units and sample units, prepared once per ray:
+    // sample k sits at q0 + qd k in bricks, and the ray crosses the plane at brick coordinate
+    // e of an axis at e / qd - start / qd in sample units (sample k at k + 0.5), so each jump
+    // is a multiply-add to its point, floors to its brick, the fetch, and a multiply-add and a
+    // min (or max) to the sample it reaches, without texture-space boxes (about 13 % of the
+    // searches' time). The points and crossings differ from emptyOctant's and boxExit's by
+    // rounding only, which the bricks' apron covers.
     OctantRay octants = octantRay(dir);
+    vec3 qd = dir * sampleStep * emptyBrickScale;  // bricks per sample
+    vec3 q0 = start * emptyBrickScale + 0.5 * qd;  // sample 0
+    bvec3 moves = lessThan(vec3(0.0), abs(qd));    // false for NaN too
+    vec3 perQ = mix(vec3(0.0), 1.0 / mix(vec3(1.0), qd, moves), moves);
+    // An axis the ray does not move along limits nothing: its crossing lies at -1e30 for the
+    // max of the entry and at 1e30 for the min of the exit.
+    vec3 startSamples = start * emptyBrickScale * perQ + 0.5;  // minus 0.5: sample k at k
+    vec3 exitBase = mix(vec3(-1e30), startSamples, moves);
+    vec3 entryBase = mix(vec3(1e30), startSamples, moves);
     first = 0;
     end = n;
     bool front = true, back = true;  // still searching
     while ((front || back) && first < end) {
-        vec3 frontLo, frontHi, backLo, backHi;
-        bool frontEmpty = emptyOctant(start + dir * ((float(first) + 0.5) * sampleStep),
-                                      octants.aheadTexel, octants.aheadChannel, octants.aheadUp,
-                                      frontLo, frontHi);
-        bool backEmpty = emptyOctant(start + dir * ((float(end - 1) + 0.5) * sampleStep),
-                                     octants.behindTexel, octants.behindChannel, octants.behindUp,
-                                     backLo, backHi);
+        OctantCell f = octantCell(q0 + qd * float(first), octants.aheadTexel, octants.aheadChannel);
+        OctantCell b = octantCell(q0 + qd * float(end - 1), octants.behindTexel, octants.behindChannel);
+        // Where the ray leaves the front box and enters the back one, less half a sample.
+        vec3 leaves = aheadFace(f, octants.aheadUp) * perQ - exitBase;
+        vec3 enters = behindFace(b, octants.aheadUp) * perQ - entryBase;
         int before = first;
         if (front) {
-            if (frontEmpty) first = lastSampleInBrick(boxExit(ray, frontLo, frontHi) * perUnit, first, n) + 1;
+            // Every sample up to where the ray leaves the empty box lies in it (clamped before
+            // the conversion to int: a ray almost parallel to a face leaves at a huge
+            // parameter), as lastSampleInBrick.
+            if (f.empty) first = max(int(ceil(clamp(min(leaves.x, min(leaves.y, leaves.z)), 0.0, float(n)))), first + 1);
             else front = false;
         }
         if (back) {
-            if (backEmpty) {
-                end = firstSampleInBox(ray, backLo, backHi, perUnit, n, end, before);
-            } else {
-                back = false;
-            }
+            // And every sample from where it enters the box, as firstSampleInBox.
+            float enter = clamp(max(enters.x, max(enters.y, enters.z)), -1.0, float(n));
+            if (b.empty) end = max(min(int(floor(enter)) + 1, end - 1), before);
+            else back = false;
         }
     }
     if (first >= end) {  // no occupied sample: as the front search alone finds it
@@ -237,6 +301,7 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
         end = n;
     }
 #else
+    BoxRay ray = boxRay(start, dir);  // every jump is along it
     first = skipEmptyFrontAlong(ray, start, dir, n, perUnit);
     end = n;
     while (end > first) {
