@@ -78,6 +78,19 @@ void addShadingDefines(std::map<std::string, std::string>& defines, const Light&
     defines["CAMERA_ORTHOGRAPHIC"] = camera.projection == Camera::Projection::Orthographic ? "1" : "0";
 }
 
+bool lightOffSamples(const Light& light, const glm::mat4& textureToWorld) {
+    if (light.type != Light::Type::Point) return false;
+    const glm::dmat4 m(textureToWorld);
+    const double det = glm::determinant(m);
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
+    const glm::dvec3 t(glm::inverse(m) * glm::dvec4(glm::dvec3(light.position), 1.0));
+    if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z)) return false;
+    constexpr double kMargin = 1e-3;
+    for (int k = 0; k < 3; ++k)
+        if (t[k] < -kMargin || t[k] > 1.0 + kMargin) return true;
+    return false;
+}
+
 void addShininessDefine(std::map<std::string, std::string>& defines, float shininess) {
     if (!(shininess >= 0.0f && shininess <= 1023.0f) || shininess != std::floor(shininess)) return;
     int bits = 0;

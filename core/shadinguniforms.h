@@ -46,6 +46,12 @@ void addGradientWorldDefine(std::map<std::string, std::string>& defines,
 /// both sides of a branch on a uniform). Without them the shader reads the uniforms.
 void addShadingDefines(std::map<std::string, std::string>& defines, const Light& light,
                        const Camera& camera);
+/// Whether `light` is a point light that lies outside the box textureToWorld([0,1]^3) by more
+/// than a thousandth of the box in texture space, so that no sample of a ray caster (all of
+/// them in the box, to the entry points' rounding) lies within 1e-12 of it: LIGHT_OFF_SAMPLES
+/// for lib/shading.glsl, which then takes every sample's light and half vector from its
+/// position alone. False for directional lights, and where the matrix is not invertible.
+bool lightOffSamples(const Light& light, const glm::mat4& textureToWorld);
 /// SHININESS_BITS for lib/shading.glsl where the shininess is an integer in [0, 1023]: the
 /// number of its binary digits (0 for 0). The specular power is then taken by squarings and
 /// a multiply per set bit, exact to float rounding and cheaper than llvmpipe's pow; the bits

@@ -160,6 +160,10 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     // The jumps go by the octant distances (updateOccupancy): the searches for the ends, or
     // the test at every sample.
     if (defines.count("SKIP_EMPTY") && occupancy_.octantsReady()) defines["SKIP_OCTANTS"] = "1";
+    // A point light outside the volume's box sits on no sample: its light and half vectors
+    // never wait for a sample's normal (lib/shading.glsl LIGHT_OFF_SAMPLES).
+    if (defines.count("SHADING") && lightOffSamples(light.get(), volumeTextureToWorld(*in.volume)))
+        defines["LIGHT_OFF_SAMPLES"] = "1";
     // An axis-aligned volume of cubic voxels: the gradient's world direction without the
     // matrix (GRADIENT_WORLD_SIGNS).
     if (needsGradients()) addGradientWorldDefine(defines, volumeTextureToWorld(*in.volume), in.volume->dims());

@@ -12,7 +12,8 @@
 //   GRADIENT_WORLD_SIGNS vec3 of ±1: gradientToWorld is a positive multiple of diag(signs)
 //                        (core/shadinguniforms.h addGradientWorldDefine): the built-in
 //                        shading takes the gradient's world direction without the matrix
-//   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR, SHADE_DISTANT (lib/shading.glsl)
+//   SHADE_AMBIENT, SHADE_DIFFUSE, SHADE_SPECULAR, SHADE_DISTANT, LIGHT_OFF_SAMPLES
+//                        (lib/shading.glsl)
 //   SHADOW_MODE          SHADOW_NONE .. SHADOW_VOLUME (lib/shadows.glsl), with SHADING only
 //   COLOR_BLEEDING       1: shade with lib/colorbleeding.glsl (environment color, occlusion)
 //   RAY_TRACING          1: the RayTracer's passes (docs/raytracing.md), with
@@ -269,9 +270,21 @@ vec3 gradientOf(vec3 along, float len) {
 #endif
 
 #if SHADING
+// The built-in Blinn-Phong takes the sample's light (lightAt: view, light and half vectors,
+// attenuation) computed from its position before its fetch, whose latency that work then
+// overlaps (lib/shading.glsl). Color bleeding and plugins' SHADE_FUNCTIONs light from x.
+#if !COLOR_BLEEDING && !defined(SHADE_FUNCTION)
+#define SampleLight LightAt
+#define sampleLight(x) lightAt(x)
+#else
+// Nothing ahead of the fetch: the sample's world position, from which they light.
+#define SampleLight vec3
+#define sampleLight(x) (x)
+#endif
+
 // c: the classified color of the sample at texture position p = start + dir s, world position
-// x; along and len: its gradient (gradientAlong).
-vec3 shade(vec3 c, vec3 p, float s, vec3 x, vec3 along, float len) {
+// x, whose sampleLight(x) is `light`; along and len: its gradient (gradientAlong).
+vec3 shade(vec3 c, vec3 p, float s, vec3 x, SampleLight light, vec3 along, float len) {
 #if SHADOW_MODE != SHADOW_NONE
     // Shadowed samples keep their ambient term: skip the visibility where no light arrives
     // anyway (zero gradient, ambient only).
@@ -289,7 +302,7 @@ vec3 shade(vec3 c, vec3 p, float s, vec3 x, vec3 along, float len) {
     // A plugin's function: the world gradient itself, as its signature promises.
     return SHADE_FUNCTION(c, rayGradientToWorld * gradientOf(along, len), len, x, visibility);
 #else
-    return shadeBlinnPhong(c, worldAlong(along), len, x, visibility);  // its direction only
+    return shadeBlinnPhongAt(c, worldAlong(along), len, light, visibility);  // its direction only
 #endif
 }
 #endif
@@ -392,15 +405,15 @@ vec4 classifyAt(vec3 p, out vec4 texel, out float intensity) {
 }
 
 #if SHADING
-// The sample's color shaded at p (ray parameter s, world position x).
-vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x) {
+// The sample's color shaded at p (ray parameter s, world position x, sampleLight(x) `light`).
+vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, SampleLight light) {
     float len;
 #if GRADIENT_CARRIES_VALUE
     vec3 along = precomputedGradient(texel, intensity, len);  // the texel already fetched
 #else
     vec3 along = gradientAlong(p, intensity, len);
 #endif
-    return shade(rgb, p, s, x, along, len);
+    return shade(rgb, p, s, x, light, along, len);
 }
 #endif
 
@@ -586,6 +599,11 @@ void main() {
             }
         }
 #endif
+#if SHADING
+        // The sample's light first: it needs only the position (sampleLight).
+        vec3 x = worldStart + worldDir * s;
+        SampleLight light = sampleLight(x);
+#endif
         vec4 texel;
         float intensity;
         vec4 c = classifyAt(p, texel, intensity);
@@ -610,7 +628,7 @@ void main() {
         if (c.a > 0.0) {
             firstS = min(firstS, s);
 #if SHADING
-            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, worldStart + worldDir * s);
+            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, x, light);
 #endif
 #ifdef FIXED_STEP
             compositeFrontToBack(acc, correctOpacityFixed(c));
@@ -630,13 +648,17 @@ void main() {
     if (lastStep > 0.0 && !(acc.a >= rayErtThreshold)) {
         float s = 0.5 * (float(n) / perUnit + 1.0);
         vec3 p = start + dir * s;
+#if SHADING
+        vec3 x = worldStart + worldDir * s;
+        SampleLight light = sampleLight(x);
+#endif
         vec4 texel;
         float intensity;
         vec4 c = classifyAt(p, texel, intensity);
         if (c.a > 0.0) {
             firstS = min(firstS, s);
 #if SHADING
-            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, worldStart + worldDir * s);
+            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, x, light);
 #endif
             compositeFrontToBack(acc, correctOpacity(c, lastStep));
         }

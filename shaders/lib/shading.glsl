@@ -158,82 +158,147 @@ float specularPow(float x) {
 #endif
 }
 
+// What the light does at a sample position x before its normal is known (lightAt): the view
+// vector V, the unit vector L toward the light, the half vector H = normalize(V + L) and the
+// light's attenuation. None of it depends on the gradient, so raycaster.frag computes it
+// before the sample's fetch, whose latency it then overlaps (0.97x on the MRI's Phong frame):
+// after the fetch, the half vector's square root and division lay on the sample's chain of
+// dependent instructions.
+//
+// A point light that sits on x (|p_L - x| <= 1e-12) shines along the sample's normal, as in
+// the reference: L and H then come from N (atLight). LIGHT_OFF_SAMPLES 1 (Raycaster::
+// definesFor: a point light outside the volume's box, where no sample can lie) compiles
+// that case out; without it every sample takes H from V + L after its normal, as before.
+struct LightAt {
+    vec3 V;
+    vec3 L;        // toward the light; undefined where atLight
+    vec3 H;        // normalize(V + L) where hValid
+    bool hValid;   // V + L does not vanish (|V + L| >= 1e-6)
+    bool atLight;  // the light sits on the sample
+    float att;     // attenuation, without the visibility
+};
+
+#ifndef LIGHT_OFF_SAMPLES
+#define LIGHT_OFF_SAMPLES 0
+#endif
+// The per-sample light (neither SHADE_DISTANT nor SHADE_PER_RAY_LIGHT) that may sit on a
+// sample: the one case where L and H wait for the normal.
+#if !SHADE_DISTANT && !defined(SHADE_PER_RAY_LIGHT) && !LIGHT_OFF_SAMPLES
+#define LIGHT_MAY_SIT_ON_SAMPLE 1
+#else
+#define LIGHT_MAY_SIT_ON_SAMPLE 0
+#endif
+
+LightAt lightAt(vec3 x) {
+    LightAt a;
+#ifdef SHADE_VIEW_VECTOR
+    a.V = SHADE_VIEW_VECTOR;  // the way back along the ray, set once per ray
+#elif SHADE_DISTANT
+    a.V = shadeDistantView;
+#else
+    a.V = shadeOrthographic ? -shadeViewDirection : normalize(shadeEye - x);
+#endif
+    a.atLight = false;
+#if SHADE_DISTANT
+    a.L = shadeDistantLight;
+    a.att = shadeDistantAttenuation;
+#if !defined(SHADE_VIEW_VECTOR)
+    // distantHalf is 0 where the light is opposite the viewer: N then, as per sample.
+    a.H = shadeDistantHalf;
+    a.hValid = dot(shadeDistantHalf, shadeDistantHalf) > 0.0;
+    return a;
+#endif
+#elif defined(SHADE_PER_RAY_LIGHT)
+    // V + L is the ray's own: where it vanishes, every sample takes N, as below.
+    a.L = rayLightVector;
+    a.H = rayHalfVector;
+    a.hValid = rayHalfValid;
+    a.att = 1.0;
+    return a;
+#else
+    vec3 toLight = shadePointLight ? shadeLight - x : shadeLight;
+    float toLightLength = length(toLight);
+    a.atLight = !(toLightLength > 1e-12) && bool(LIGHT_MAY_SIT_ON_SAMPLE);
+    a.L = toLight / toLightLength;
+    a.att = 1.0;
+    if (shadePointLight && !bool(LIGHT_UNATTENUATED)) {
+        float d = toLightLength;
+        // Clamped as in the reference: a light with no constant term sitting on a sample.
+        a.att = 1.0 / max(shadeAttenuation.x + shadeAttenuation.y * d + shadeAttenuation.z * d * d,
+                          1e-12);
+    }
+#endif
+#if LIGHT_MAY_SIT_ON_SAMPLE
+    a.hValid = false;  // surfaceLightAt takes H from V + L itself
+    a.H = vec3(0.0, 0.0, 1.0);
+#else
+    vec3 h = a.V + a.L;
+    a.hValid = !(length(h) < 1e-6);
+    a.H = a.hValid ? normalize(h) : vec3(0.0, 0.0, 1.0);
+#endif
+    return a;
+}
+
 // What the light does at a surface sample (docs/shading-model.md): the view vector V, the
 // normal N (two-sided: turned toward V), the unit vector L toward the light (N where the light
-// sits on the sample) and the light's attenuation times its visibility. Every local lighting
-// model (Blinn-Phong, color bleeding, plugins' SHADE_FUNCTIONs) starts from it.
+// sits on the sample), the half vector H (N where V + L vanishes) and the light's attenuation
+// times its visibility. Every local lighting model (Blinn-Phong, color bleeding, plugins'
+// SHADE_FUNCTIONs) starts from it.
 struct SurfaceLight {
     vec3 V;
     vec3 N;
     vec3 L;
+    vec3 H;
     float att;
 };
-SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
+SurfaceLight surfaceLightAt(vec3 gradWorld, LightAt a, float visibility) {
     SurfaceLight s;
-#ifdef SHADE_VIEW_VECTOR
-    s.V = SHADE_VIEW_VECTOR;  // the way back along the ray, set once per ray
-#elif SHADE_DISTANT
-    s.V = shadeDistantView;
-#else
-    s.V = shadeOrthographic ? -shadeViewDirection : normalize(shadeEye - x);
-#endif
+    s.V = a.V;
     s.N = -normalize(gradWorld);
     if (dot(s.N, s.V) < 0.0) s.N = -s.N;  // two-sided: boundaries are lit from either side
-#if SHADE_DISTANT
-    s.L = shadeDistantLight;
-    s.att = shadeDistantAttenuation * visibility;
-#elif defined(SHADE_PER_RAY_LIGHT)
-    s.L = rayLightVector;
-    s.att = visibility;
+    s.att = a.att * visibility;
+#if LIGHT_MAY_SIT_ON_SAMPLE
+    // L = N where the light sits on the sample, and H from V + L after the normal.
+    s.L = a.atLight ? s.N : a.L;
+    vec3 h = s.V + s.L;
+    s.H = length(h) < 1e-6 ? s.N : normalize(h);
 #else
-    vec3 toLight = shadePointLight ? shadeLight - x : shadeLight;
-    float toLightLength = length(toLight);
-    s.L = toLightLength > 1e-12 ? toLight / toLightLength : s.N;  // light at the sample
-    s.att = 1.0;
-    if (shadePointLight && !bool(LIGHT_UNATTENUATED)) {
-        float d = toLightLength;
-        // Clamped as in the reference: a light with no constant term sitting on a sample.
-        s.att = 1.0 / max(shadeAttenuation.x + shadeAttenuation.y * d + shadeAttenuation.z * d * d,
-                          1e-12);
-    }
-    s.att *= visibility;
+    s.L = a.L;
+    s.H = a.hValid ? a.H : s.N;
 #endif
     return s;
+}
+SurfaceLight surfaceLight(vec3 gradWorld, vec3 x, float visibility) {
+    return surfaceLightAt(gradWorld, lightAt(x), visibility);
 }
 
 // Blinn-Phong where only the fraction `open` in [0,1] of the surroundings lets light in (the
 // local occlusion of lib/colorbleeding.glsl; 1 for plain Blinn-Phong): the ambient and
-// specular terms scale with it, the diffuse cosine is limited to it.
-vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility,
-                         float open) {
+// specular terms scale with it, the diffuse cosine is limited to it. `light` is lightAt(x)
+// of the sample's world position x.
+vec3 shadeBlinnPhongOpenAt(vec3 c, vec3 gradWorld, float gradLength, LightAt light,
+                           float visibility, float open) {
     vec3 ambient = vec3(0.0);
 #if SHADE_AMBIENT
     ambient = shadeAmbient * c * open;
 #endif
     vec3 color = ambient;
-    SurfaceLight s = surfaceLight(gradWorld, x, visibility);
-    vec3 N = s.N, L = s.L, V = s.V;
-    float att = s.att;
+    SurfaceLight s = surfaceLightAt(gradWorld, light, visibility);
 #if SHADE_DIFFUSE
-    color += att * shadeDiffuse * c * min(open, max(dot(N, L), 0.0));
+    color += s.att * shadeDiffuse * c * min(open, max(dot(s.N, s.L), 0.0));
 #endif
 #if SHADE_SPECULAR
-#if SHADE_DISTANT && !defined(SHADE_VIEW_VECTOR)
-    // distantHalf is 0 where the light is opposite the viewer: N then, as per sample.
-    vec3 H = dot(shadeDistantHalf, shadeDistantHalf) > 0.0 ? shadeDistantHalf : N;
-#elif defined(SHADE_PER_RAY_LIGHT)
-    // V + L is the ray's own: where it vanishes, every sample takes N, as below.
-    vec3 H = rayHalfValid ? rayHalfVector : N;
-#else
-    vec3 h = V + L;
-    vec3 H = length(h) < 1e-6 ? N : normalize(h);
-#endif
-    color += att * shadeSpecular * specularPow(dot(N, H)) * open;
+    color += s.att * shadeSpecular * specularPow(dot(s.N, s.H)) * open;
 #endif
     // No surface: ambient only. A select rather than an early return, which costs llvmpipe
     // its masks on every line after it (3 % of the precomputed MRI's fragment instructions);
     // what a zero gradient's normalize gives above is discarded here.
     return gradLength < ZERO_GRADIENT ? ambient : color;
+}
+
+vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility,
+                         float open) {
+    return shadeBlinnPhongOpenAt(c, gradWorld, gradLength, lightAt(x), visibility, open);
 }
 
 // c: transfer-function color; gradWorld: the world-space gradient, or any positive multiple
@@ -242,5 +307,10 @@ vec3 shadeBlinnPhongOpen(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float
 // the light's visibility at the sample in [0,1] (lib/shadows.glsl; 1 without shadows), which
 // scales the diffuse and specular terms.
 vec3 shadeBlinnPhong(vec3 c, vec3 gradWorld, float gradLength, vec3 x, float visibility) {
-    return shadeBlinnPhongOpen(c, gradWorld, gradLength, x, visibility, 1.0);
+    return shadeBlinnPhongOpenAt(c, gradWorld, gradLength, lightAt(x), visibility, 1.0);
+}
+
+// shadeBlinnPhong with the sample's light computed before (lightAt(x)).
+vec3 shadeBlinnPhongAt(vec3 c, vec3 gradWorld, float gradLength, LightAt light, float visibility) {
+    return shadeBlinnPhongOpenAt(c, gradWorld, gradLength, light, visibility, 1.0);
 }

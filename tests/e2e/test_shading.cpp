@@ -7,6 +7,7 @@
 #include "core/image/metrics.h"
 #include "core/io/volumeio.h"
 #include "core/reference/gradienterror.h"
+#include "core/scene.h"
 #include "core/shadinguniforms.h"
 #include "processors/gradientprecompute.h"
 #include "tests/e2e/testscene.h"
@@ -471,6 +472,33 @@ TEST(ShadingTest, IntegerShininessTakesTheSpecularPowerBySquaring) {
     s.rc->shininess.set(25.0f);
     s.rc->ks.set(0.0f);  // no specular term: no exponent
     EXPECT_EQ(s.rc->shaderDefines().count("SHININESS_BITS"), 0u);
+}
+
+// Which point lights sit on no sample (LIGHT_OFF_SAMPLES: every sample's light and half
+// vectors then come from its position before its fetch, lib/shading.glsl): those outside
+// the volume's box by more than a thousandth of it. A light inside, on a face or within the
+// margin takes the path that lights a sample on the light along its normal
+// (StabilityTest.LightInsideTheVolumeAndOnASample renders it).
+TEST(ShadingTest, OnlyPointLightsOutsideTheBoxSitOnNoSample) {
+    // A box of unequal sides, so that its texture space is no scaled copy of the world's.
+    const glm::mat4 toWorld = volumeTextureToWorld(*generateVolume("sphere", {16, 24, 8}));
+    auto light = [](const char* type, glm::vec3 worldPosition) {
+        Light l;
+        l.type = std::string(type) == "point" ? Light::Type::Point : Light::Type::Directional;
+        l.position = worldPosition;
+        return l;
+    };
+    auto world = [&](glm::vec3 t) { return glm::vec3(toWorld * glm::vec4(t, 1.0f)); };
+    EXPECT_TRUE(lightOffSamples(light("point", {2.0f, 3.0f, 2.0f}), toWorld));
+    EXPECT_TRUE(lightOffSamples(light("point", world({0.5f, 0.5f, 1.01f})), toWorld));
+    EXPECT_TRUE(lightOffSamples(light("point", world({-0.01f, 0.5f, 0.5f})), toWorld));
+    EXPECT_FALSE(lightOffSamples(light("point", world({0.5f, 0.5f, 0.5f})), toWorld));
+    EXPECT_FALSE(lightOffSamples(light("point", world({0.5f, 0.5f, 1.0f})), toWorld)) << "on a face";
+    EXPECT_FALSE(lightOffSamples(light("point", world({0.5f, 0.5f, 1.0005f})), toWorld))
+        << "within the margin";
+    EXPECT_FALSE(lightOffSamples(light("directional", {2.0f, 3.0f, 2.0f}), toWorld));
+    EXPECT_FALSE(lightOffSamples(light("point", {2.0f, 3.0f, 2.0f}), glm::mat4(0.0f))) << "singular";
+    EXPECT_FALSE(lightOffSamples(light("point", {NAN, 3.0f, 2.0f}), toWorld));
 }
 
 // A point light of attenuation (1, 0, 0) divides by 1 at every sample, so the Raycaster
