@@ -391,6 +391,19 @@ float unitBoxExit(vec3 o, vec3 d) {
 #undef FIXED_STEP
 #endif
 
+// SAMPLE_PAIRS: the sampling loop takes two samples an iteration (main) where it does
+// nothing but sample: not for rays that look for a hit (RAY_SPAWN) or jump over empty bricks
+// at every sample (SKIP_EMPTY without SKIP_ENDS), whose loops test each sample first, and not
+// with shadows, whose lookups are calls that spill two samples' state, or loops (shadow
+// rays) that a ray stopping at the first sample runs for nothing at the second: the shadow
+// volume 1.05x, opaque shadow rays 1.25x with pairs, against 0.88x unshaded and 0.90x with
+// color bleeding.
+#if !RAY_SPAWN && !(defined(SKIP_EMPTY) && !SKIP_ENDS) && !(SHADING && SHADOW_MODE != SHADOW_NONE)
+#define SAMPLE_PAIRS 1
+#else
+#define SAMPLE_PAIRS 0
+#endif
+
 // The sample at p: the value, its classification, and (GRADIENT_CARRIES_VALUE) the gradient
 // volume's texel that holds both the value and the gradient (core/gradientvolume.h).
 vec4 classifyAt(vec3 p, out vec4 texel, out float intensity) {
@@ -416,6 +429,18 @@ vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, Sam
     return shade(rgb, p, s, x, light, along, len);
 }
 #endif
+
+// Composites the sample c (classified, shaded, c.a > 0) at ray parameter s over a whole step
+// of stepVoxels voxels: the step's opacity correction, and s as the first contributing
+// sample's parameter (for the depth) where it is the first.
+void compositeStep(inout vec4 acc, inout float firstS, vec4 c, float s, float stepVoxels) {
+    firstS = min(firstS, s);
+#ifdef FIXED_STEP
+    compositeFrontToBack(acc, correctOpacityFixed(c));
+#else
+    compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
+#endif
+}
 
 // Reads the uniforms the sampling loop uses once per ray (lib/hoisting.glsl): llvmpipe would
 // read them again at every sample.
@@ -569,6 +594,46 @@ void main() {
     // path from one sample's position to the next and cost 6 % of the MRI's Phong frame. The
     // searches for empty bricks (lib/emptyspace.glsl) take their points the same way.
     float sampleStep = 1.0 / perUnit;
+#if SAMPLE_PAIRS
+    // Two samples an iteration: their positions and light, then both fetches and lookups,
+    // then both shadings, then the composites in order. The two are independent up to the
+    // composite, and side by side they overlap each other's fetch latency: one sample's
+    // iteration is longer than the core's window of instructions in flight, so consecutive
+    // iterations hardly overlap (docs/performance.md; 0.97-0.98x on the MRI, three or four
+    // samples an iteration were slower). A ray that stops at the first composites nothing of
+    // the second, and a range of odd length none of the last pair's second: the same image
+    // and sample count as one at a time.
+    for (int i = first; i < end; i += 2) {
+        float s0 = (float(i) + 0.5) * sampleStep, s1 = (float(i) + 1.5) * sampleStep;
+        vec3 p0 = start + dir * s0, p1 = start + dir * s1;
+#if SHADING
+        vec3 x0 = worldStart + worldDir * s0, x1 = worldStart + worldDir * s1;
+        SampleLight light0 = sampleLight(x0), light1 = sampleLight(x1);
+#endif
+        vec4 texel0, texel1;
+        float intensity0, intensity1;
+        vec4 c0 = classifyAt(p0, texel0, intensity0);
+        vec4 c1 = classifyAt(p1, texel1, intensity1);
+#if SHADING
+        c0.rgb = shadeAt(c0.rgb, texel0, intensity0, p0, s0, x0, light0);
+        c1.rgb = shadeAt(c1.rgb, texel1, intensity1, p1, s1, x1, light1);
+#endif
+        if (c0.a > 0.0) {
+            compositeStep(acc, firstS, c0, s0, stepVoxels);
+            if (acc.a >= rayErtThreshold) {
+                taken = i + 1;
+                break;
+            }
+        }
+        if (i + 1 < end && c1.a > 0.0) {
+            compositeStep(acc, firstS, c1, s1, stepVoxels);
+            if (acc.a >= rayErtThreshold) {
+                taken = i + 2;
+                break;
+            }
+        }
+    }
+#else
     for (int i = first; i < end; ++i) {
         // Midpoint rule: sample i sits at the centre of its step.
         float s = (float(i) + 0.5) * sampleStep;
@@ -626,21 +691,17 @@ void main() {
         }
 #endif
         if (c.a > 0.0) {
-            firstS = min(firstS, s);
 #if SHADING
             c.rgb = shadeAt(c.rgb, texel, intensity, p, s, x, light);
 #endif
-#ifdef FIXED_STEP
-            compositeFrontToBack(acc, correctOpacityFixed(c));
-#else
-            compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
-#endif
+            compositeStep(acc, firstS, c, s, stepVoxels);
             if (acc.a >= rayErtThreshold) {
                 taken = i + 1;
                 break;
             }
         }
     }
+#endif
     int partial = 0;  // the partial step's sample, where it is taken (COUNT_SAMPLES)
 #ifdef FIXED_STEP
     // The partial step at the ray's end, at its centre, unless the ray stopped before. The

@@ -130,6 +130,28 @@ TEST(EmptySpaceSkipping, SameImageFewerSamples) {
     EXPECT_TRUE(skippedEndsOnly(s));  // nothing empty inside
 }
 
+// Without shadows, the loop without brick jumps takes two samples an iteration
+// (raycaster.frag SAMPLE_PAIRS); the one that jumps at every sample (bricks) takes one. With
+// a transfer function opaque everywhere there is nothing to jump, so both take the same
+// samples: the same pixels to the bit and the same count, rays stopping early at either
+// sample of a pair, shaded and unshaded. Fails where a ray that stops at a pair's second
+// sample counts only its first, or where the last pair's second sample past the range is
+// composited.
+TEST(EmptySpaceSkipping, SamplePairsTakeWhatOneSampleAnIterationTakes) {
+    Scene s(generatedVolume("torus", 48));
+    s.net->setImageSize({64, 64});
+    s.eep->camera.fromString("eye=1.2 2.2 3;center=0 0 0;up=0 1 0;fovy=35");
+    for (const char* shading : {"phong", "none"}) {
+        s.rc->shading.set(shading);
+        for (const char* keys : {"0 1 1 1 0.2; 1 1 1 1 0.2", "0 1 0.8 0.6 0.01; 1 1 1 1 0.05"}) {
+            s.tf->keys.fromString(keys);
+            auto [off, bricks] = compareSkipping(s, "bricks");
+            EXPECT_GT(off, 0.0);
+            EXPECT_EQ(bricks, off) << shading << ", " << keys;
+        }
+    }
+}
+
 // A compact object (a sphere) seen from inside and outside the volume, perspective and
 // orthographic: skipping at the ends only jumps the air on both sides, the same pixels.
 TEST(EmptySpaceSkipping, EndsOnlyKeepsThePixelsFromEveryCamera) {
