@@ -29,9 +29,7 @@ float emptySubBrickSize = 0.0;       // half a brick's edge, in voxels
 float emptyPerBrick = 0.0;           // 1 / emptyBrickSize, for brickAt's multiplications
 float emptyPerSubBrick = 0.0;        // 1 / emptySubBrickSize
 vec3 emptyBrickScale = vec3(0.0);    // bricks per texture unit: volumeDims / brickSize
-#ifdef SKIP_OCTANTS
-vec3 emptyLastBrick = vec3(0.0);     // the octant texture's last brick per axis
-#endif
+vec3 emptyLastVoxelBricks = vec3(0.0);  // the last voxel's centre in bricks: (dims - 0.5) / size
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
     emptyBrickSize = hoisted(brickSize);
@@ -41,12 +39,7 @@ void beginEmptySpace() {
     emptyPerBrick = 1.0 / emptyBrickSize;
     emptyPerSubBrick = 1.0 / emptySubBrickSize;
     emptyBrickScale = emptyDims * emptyPerBrick;
-#ifdef SKIP_OCTANTS
-    // The grid is the texture's own size (2 bricks.x, bricks.y, bricks.z): a brick size that
-    // does not divide the volume's dimensions exactly cannot reach past it.
-    ivec3 grid = textureSize(octantDistance, 0);
-    emptyLastBrick = hoisted(vec3(grid.x / 2, grid.y, grid.z) - 1.0);
-#endif
+    emptyLastVoxelBricks = (emptyDims - 0.5) * emptyPerBrick;
 }
 
 // The brick that holds texture position p (cell, in bricks), p's sub-brick within it (sub:
@@ -122,10 +115,12 @@ OctantRay octantRay(vec3 dir) {
 // occupied brick holds its sub-brick bits in every channel (low half in x and y, high half in
 // z and w), below 16.
 //
-// The brick and sub-brick come from q by floors, clamped to the grid (a point may lie on the
-// far face or a rounding error outside the box, and counts as in the last brick and
-// sub-brick there; emptyLastBrick): q's rounding may put a point a hair from a face into the
-// brick beyond, whose one-voxel apron holds it (core/emptyspace.h).
+// The brick and sub-brick come from q by floors, q clamped to the volume's first and last
+// voxel centres: a point may lie on the far face or a rounding error outside the box, and
+// counts as in the last voxel's brick and sub-brick, as brickAt's clamped voxel does (a
+// sub-brick past the volume's last voxel holds no bit; floor(2q) - 2 floor(q) is 0 or 1
+// exactly). q's rounding may put a point a hair from an inner face into the brick beyond,
+// whose one-voxel apron holds it (core/emptyspace.h).
 struct OctantCell {
     vec3 cell, sub;
     float d;
@@ -134,8 +129,9 @@ struct OctantCell {
 
 OctantCell octantCell(vec3 q, int texel, bvec2 channel) {
     OctantCell c;
-    c.cell = clamp(floor(q), vec3(0.0), emptyLastBrick);
-    c.sub = clamp(floor(2.0 * q) - 2.0 * c.cell, vec3(0.0), vec3(1.0));
+    q = clamp(q, vec3(0.0), emptyLastVoxelBricks);
+    c.cell = floor(q);
+    c.sub = floor(2.0 * q) - 2.0 * c.cell;
     ivec3 i = ivec3(c.cell);
     // k / 255 * 255 is k again. The channel by two selects: a dot with a one-hot vector lay
     // on the searches' chain of dependent jumps as four multiply-adds.

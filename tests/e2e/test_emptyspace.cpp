@@ -558,6 +558,14 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
     std::uint32_t seed = 12345;
     const auto next = [&] { seed = seed * 1664525u + 1013904223u; return float(seed >> 8) / float(1 << 24); };
     for (int k = 0; k < 400; ++k) points.push_back(glm::vec4(next(), next(), next(), float(k % 8)));
+    // On the far faces (where the last brick's second sub-brick lies past the last voxel along
+    // x: 26 voxels in bricks of 4), a rounding error beyond them and before the near faces:
+    // the last (first) voxel's brick and sub-brick, for every octant.
+    // Voxel (25, 0, 20) is occupied: its sub-brick is the first of its brick along x.
+    for (glm::vec3 p : {glm::vec3(1.0f, 0.0f, 0.99f), glm::vec3(1.0000001f, 1e-7f, 0.999f),
+                        glm::vec3(1.0f, 0.5f, 0.5f), glm::vec3(1.0000001f, 0.97f, 0.03f), glm::vec3(1.0f),
+                        glm::vec3(0.99f, 1.0f, 1.0f), glm::vec3(-1e-7f, 0.5f, 1.0f), glm::vec3(0.0f)})
+        for (int octant = 0; octant < 8; ++octant) points.push_back(glm::vec4(p, float(octant)));
     // Two vec4 per point: (empty, lo) and (hi, 0).
     const std::vector<float> raw =
         runPointShader(shaders, "emptyoctant.comp", cache, glm::vec3(dims), points, 8 * points.size());
@@ -579,9 +587,9 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
             << "point " << k << " outside its box";
         if (brickEmpty) {
             ++cubes;
-            EXPECT_FALSE(boxHitsOccupied(bricks, occupied, 4, lo, hi)) << "point " << k << " octant " << k % 8;
+            EXPECT_FALSE(boxHitsOccupied(bricks, occupied, 4, lo, hi)) << "point " << k << " octant " << points[k].w;
         } else {
-            EXPECT_FALSE(boxHitsOccupied(subs, subOccupied, 2, lo, hi)) << "point " << k << " octant " << k % 8;
+            EXPECT_FALSE(boxHitsOccupied(subs, subOccupied, 2, lo, hi)) << "point " << k << " octant " << points[k].w;
         }
     }
     EXPECT_GT(empties, 300);
