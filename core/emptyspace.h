@@ -64,7 +64,7 @@ std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupie
 std::vector<std::uint8_t> octantDistances(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks);
 
 /// The octant texture that the Raycaster's brick jumps read (lib/emptyspace.glsl,
-/// emptyOctant): an RGBA8 grid of (2 bricks.x, bricks.y, bricks.z) texels, brick (x, y, z) at
+/// octantCell, for skipEmptyEnds and emptyOctant): an RGBA8 grid of (2 bricks.x, bricks.y, bricks.z) texels, brick (x, y, z) at
 /// texels 2x (the octants of +x) and 2x + 1 (-x), whose channels are the octants of +y+z,
 /// -y+z, +y-z and -y-z. An empty brick's byte is 127 + its octant distance (capped at 128).
 /// An occupied brick's distances are all 0, so its bytes hold its sub-brick bits instead

@@ -161,8 +161,10 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     // the test at every sample.
     if (defines.count("SKIP_EMPTY") && occupancy_.octantsReady()) defines["SKIP_OCTANTS"] = "1";
     // A point light outside the volume's box sits on no sample: its light and half vectors
-    // never wait for a sample's normal (lib/shading.glsl LIGHT_OFF_SAMPLES).
-    if (defines.count("SHADING") && lightOffSamples(light.get(), volumeTextureToWorld(*in.volume)))
+    // never wait for a sample's normal (lib/shading.glsl LIGHT_OFF_SAMPLES). A subclass's
+    // shaderDefines may decide it itself.
+    if (defines.count("SHADING") && !defines.count("LIGHT_OFF_SAMPLES") &&
+        lightOffSamples(light.get(), volumeTextureToWorld(*in.volume)))
         defines["LIGHT_OFF_SAMPLES"] = "1";
     // An axis-aligned volume of cubic voxels: the gradient's world direction without the
     // matrix (GRADIENT_WORLD_SIGNS).

@@ -600,7 +600,8 @@ void main() {
     // composite, and side by side they overlap each other's fetch latency: one sample's
     // iteration is longer than the core's window of instructions in flight, so consecutive
     // iterations hardly overlap (docs/performance.md; 0.97-0.98x on the MRI, three or four
-    // samples an iteration were slower). A ray that stops at the first composites nothing of
+    // samples an iteration were slower). The phases matter: the same two samples written one
+    // after the other took 1.03x this order. A ray that stops at the first composites nothing of
     // the second, and a range of odd length none of the last pair's second: the same image
     // and sample count as one at a time.
     for (int i = first; i < end; i += 2) {

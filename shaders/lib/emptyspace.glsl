@@ -24,24 +24,27 @@ uniform float brickSize;                           // voxels per brick edge
 vec3 emptyDims = vec3(0.0);
 float emptyBrickSize = 0.0;
 vec3 emptyBrickExtent = vec3(0.0);  // a brick's edges in texture space
-vec3 emptyLastVoxel = vec3(0.0);     // volumeDims - 1
-float emptySubBrickSize = 0.0;       // half a brick's edge, in voxels
-float emptyPerBrick = 0.0;           // 1 / emptyBrickSize, for brickAt's multiplications
-float emptyPerSubBrick = 0.0;        // 1 / emptySubBrickSize
+float emptyPerBrick = 0.0;           // 1 / emptyBrickSize
+#ifndef SKIP_OCTANTS
+vec3 emptyLastVoxel = vec3(0.0);     // volumeDims - 1, for brickAt
+float emptyPerSubBrick = 0.0;        // 1 / half a brick's edge in voxels
+#endif
 vec3 emptyBrickScale = vec3(0.0);    // bricks per texture unit: volumeDims / brickSize
 vec3 emptyLastVoxelBricks = vec3(0.0);  // the last voxel's centre in bricks: (dims - 0.5) / size
 void beginEmptySpace() {
     emptyDims = hoisted(volumeDims);
     emptyBrickSize = hoisted(brickSize);
     emptyBrickExtent = emptyBrickSize / emptyDims;
-    emptyLastVoxel = emptyDims - 1.0;
-    emptySubBrickSize = 0.5 * emptyBrickSize;
     emptyPerBrick = 1.0 / emptyBrickSize;
-    emptyPerSubBrick = 1.0 / emptySubBrickSize;
+#ifndef SKIP_OCTANTS
+    emptyLastVoxel = emptyDims - 1.0;
+    emptyPerSubBrick = 1.0 / (0.5 * emptyBrickSize);
+#endif
     emptyBrickScale = emptyDims * emptyPerBrick;
     emptyLastVoxelBricks = (emptyDims - 0.5) * emptyPerBrick;
 }
 
+#ifndef SKIP_OCTANTS  // the RG8 occupancy's lookup (octantCell below replaces it)
 // The brick that holds texture position p (cell, in bricks), p's sub-brick within it (sub:
 // 0 or 1 per axis) and that sub-brick's bit in the brick's mask (x + 2y + 4z).
 void brickAt(vec3 p, out vec3 cell, out vec3 sub, out int bit) {
@@ -58,7 +61,6 @@ void brickAt(vec3 p, out vec3 cell, out vec3 sub, out int bit) {
     bit = int(sub.x + 2.0 * sub.y + 4.0 * sub.z);
 }
 
-#ifndef SKIP_OCTANTS
 // Whether texture position p lies in empty space, and then a box [lo, hi] (texture space)
 // around it that is empty, for the ray to jump to where it leaves it. The occupancy holds per
 // brick (core/emptyspace.h, OccupancyCache):
@@ -203,11 +205,13 @@ bool emptyAhead(JumpRay r, vec3 p, out vec3 lo, out vec3 hi) {
 // The last sample inside a brick, for a ray whose sample k sits at k + 0.5 in sample units
 // and leaves the brick at `leave` (same units): at least i, the sample found in the brick, and
 // at most n - 1. Clamped before the conversion to int: a ray almost parallel to a face leaves
-// it at a huge parameter. Every jump (the rays' loops, skipEmptyEnds) goes through here.
+// it at a huge parameter. The jumps of the rays' loops go through here; skipEmptyEnds's
+// octant searches take the same steps in sample units.
 int lastSampleInBrick(float leave, int i, int n) {
     return max(int(ceil(clamp(leave - 0.5, 0.0, float(n)))) - 1, i);
 }
 
+#ifndef SKIP_OCTANTS
 // The search from a ray's end (skipEmptyEnds), whose sample end - 1 lies in the empty box
 // [lo, hi]: the new end, the first of the samples (k at (k + 0.5) / perUnit, n of them) from
 // where the ray enters the box, at most end - 1 and at least `bound`.
@@ -216,7 +220,6 @@ int firstSampleInBox(BoxRay ray, vec3 lo, vec3 hi, float perUnit, int n, int end
     return max(min(int(floor(enter)) + 1, end - 1), bound);
 }
 
-#ifndef SKIP_OCTANTS
 // The first of the samples [0, n) of a ray at start + dir (i + 0.5) / perUnit that lies in an
 // occupied brick, n where none does: the empty bricks jumped over box by box (emptyRegion).
 // `ray` is boxRay(start, dir).
@@ -261,7 +264,10 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
     OctantRay octants = octantRay(dir);
     vec3 qd = dir * sampleStep * emptyBrickScale;  // bricks per sample
     vec3 q0 = start * emptyBrickScale + 0.5 * qd;  // sample 0
-    bvec3 moves = lessThan(vec3(0.0), abs(qd));    // false for NaN too
+    // An axis moving less than 1e-20 bricks a sample (over 2^20 samples under 1e-14 bricks,
+    // which the apron covers) counts as still: its 1 / qd would overflow to inf and the
+    // crossings below to inf - inf.
+    bvec3 moves = greaterThan(abs(qd), vec3(1e-20));  // false for NaN too
     vec3 perQ = mix(vec3(0.0), 1.0 / mix(vec3(1.0), qd, moves), moves);
     // An axis the ray does not move along limits nothing: its crossing lies at -1e30 for the
     // max of the entry and at 1e30 for the min of the exit.

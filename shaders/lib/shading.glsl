@@ -161,11 +161,11 @@ float specularPow(float x) {
 // What the light does at a sample position x before its normal is known (lightAt): the view
 // vector V, the unit vector L toward the light, the half vector H = normalize(V + L) and the
 // light's attenuation. None of it depends on the gradient, so raycaster.frag computes it
-// before the sample's fetch, whose latency it then overlaps (0.97x on the MRI's Phong frame):
+// before the sample's fetch, whose latency it then overlaps (0.97-0.99x on the MRI's Phong frame):
 // after the fetch, the half vector's square root and division lay on the sample's chain of
 // dependent instructions.
 //
-// A point light that sits on x (|p_L - x| <= 1e-12) shines along the sample's normal, as in
+// A point light that sits on x (|p_L - x| <= 1e-12, or NaN) shines along the sample's normal, as in
 // the reference: L and H then come from N (atLight). LIGHT_OFF_SAMPLES 1 (Raycaster::
 // definesFor: a point light outside the volume's box, where no sample can lie) compiles
 // that case out; without it every sample takes H from V + L after its normal, as before.

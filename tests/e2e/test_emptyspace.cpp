@@ -133,21 +133,32 @@ TEST(EmptySpaceSkipping, SameImageFewerSamples) {
 // Without shadows, the loop without brick jumps takes two samples an iteration
 // (raycaster.frag SAMPLE_PAIRS); the one that jumps at every sample (bricks) takes one. With
 // a transfer function opaque everywhere there is nothing to jump, so both take the same
-// samples: the same pixels to the bit and the same count, rays stopping early at either
-// sample of a pair, shaded and unshaded. Fails where a ray that stops at a pair's second
-// sample counts only its first, or where the last pair's second sample past the range is
-// composited.
+// samples: the same pixels to the bit and the same count, shaded and unshaded. A constant
+// opacity stops every ray at the same sample from its entry: the 42nd (the second of a pair)
+// for 0.99 at rate 2, the 27th (the first) for 0.95; at rate 1.5 (no whole steps) the rays'
+// steps differ and stop them at either. A faint one lets them run to their ends, odd and
+// even. Fails where a ray that stops at a pair's first sample composites or counts the
+// second, where one that stops at the second counts one sample short, and where the last
+// pair's second sample past the range is composited.
 TEST(EmptySpaceSkipping, SamplePairsTakeWhatOneSampleAnIterationTakes) {
     Scene s(generatedVolume("torus", 48));
     s.net->setImageSize({64, 64});
     s.eep->camera.fromString("eye=1.2 2.2 3;center=0 0 0;up=0 1 0;fovy=35");
+    struct Case {
+        const char* keys;
+        float ert, rate;
+    };
     for (const char* shading : {"phong", "none"}) {
         s.rc->shading.set(shading);
-        for (const char* keys : {"0 1 1 1 0.2; 1 1 1 1 0.2", "0 1 0.8 0.6 0.01; 1 1 1 1 0.05"}) {
-            s.tf->keys.fromString(keys);
+        for (Case c : {Case{"0 1 1 1 0.2; 1 1 1 1 0.2", 0.99f, 2.0f}, Case{"0 1 1 1 0.2; 1 1 1 1 0.2", 0.95f, 2.0f},
+                       Case{"0 1 1 1 0.2; 1 1 1 1 0.2", 0.99f, 1.5f},
+                       Case{"0 1 0.8 0.6 0.01; 1 1 1 1 0.05", 0.99f, 2.0f}}) {
+            s.tf->keys.fromString(c.keys);
+            s.rc->ertThreshold.set(c.ert);
+            s.rc->samplingRate.set(c.rate);
             auto [off, bricks] = compareSkipping(s, "bricks");
             EXPECT_GT(off, 0.0);
-            EXPECT_EQ(bricks, off) << shading << ", " << keys;
+            EXPECT_EQ(bricks, off) << shading << ", " << c.keys << ", ert " << c.ert << ", rate " << c.rate;
         }
     }
 }

@@ -501,6 +501,61 @@ TEST(ShadingTest, OnlyPointLightsOutsideTheBoxSitOnNoSample) {
     EXPECT_FALSE(lightOffSamples(light("point", {NAN, 3.0f, 2.0f}), toWorld));
 }
 
+namespace {
+/// A Raycaster that can take every sample's half vector after its normal, as where the light
+/// may sit on a sample (maySit: LIGHT_OFF_SAMPLES 0), and tells the define its shader got.
+class LightDefineProbe : public Raycaster {
+public:
+    explicit LightDefineProbe(bool maySit) : maySit_(maySit) {}
+    std::map<std::string, std::string> shaderDefines() const override {
+        auto d = Raycaster::shaderDefines();
+        if (maySit_ && d.count("SHADING")) d["LIGHT_OFF_SAMPLES"] = "0";
+        return d;
+    }
+    /// LIGHT_OFF_SAMPLES of the program for the current inputs ("" where not defined).
+    std::string lightOffSamplesDefine() const {
+        const auto d = definesFor(gatherInputs());
+        return d.count("LIGHT_OFF_SAMPLES") ? d.at("LIGHT_OFF_SAMPLES") : "";
+    }
+
+private:
+    bool maySit_;
+};
+}  // namespace
+
+// With the light outside the box the Raycaster compiles LIGHT_OFF_SAMPLES in, and the half
+// vectors computed before the fetch give the pixels of the path that takes them after the
+// normal, to the bit: point lights near and far, attenuated or not, perspective and
+// orthographic, and a light opposite the viewer (V + L near 0 for the samples in line).
+TEST(ShadingTest, HalfVectorsBeforeTheFetchKeepThePixels) {
+    const char* lights[] = {
+        "type=point;position=2 3 2;ambient=0.2 0.2 0.2;diffuse=0.7 0.7 0.7;specular=0.5 0.5 0.5;attenuation=1 0 0",
+        "type=point;position=0.2 -1.3 0.1;ambient=0.2 0.2 0.2;diffuse=0.7 0.7 0.7;specular=0.6 0.6 0.6;attenuation=1 0.3 0.2",
+        "type=point;position=-1.2 -1.6 -2.4;ambient=0.2 0.2 0.2;diffuse=0.7 0.7 0.7;specular=0.6 0.6 0.6;attenuation=1 0 0"};
+    const char* cameras[] = {"eye=1.2 1.6 2.4;center=0 0 0;up=0 1 0;fovy=40",
+                             "eye=2 1 2.5;center=0 0 0;up=0 1 0;projection=orthographic;orthoHeight=1.6"};
+    for (const char* light : lights) {
+        for (const char* camera : cameras) {
+            Image images[2];
+            for (int k = 0; k < 2; ++k) {
+                auto probe = std::make_unique<LightDefineProbe>(k == 1);
+                LightDefineProbe* rc = probe.get();
+                SideBySide s(sphereSource(32), false, std::move(probe));
+                phongSphere(s);
+                s.rc->shininess.set(20.0f);
+                s.rc->light.fromString(light);
+                s.eep->camera.fromString(camera);
+                s.configureGpu();
+                s.run();
+                images[k] = s.gpu->image;
+                EXPECT_EQ(rc->lightOffSamplesDefine(), k == 0 ? "1" : "0") << light;
+            }
+            EXPECT_EQ(compareImages(images[0], images[1]).maxAbs, 0.0) << light << ", " << camera;
+            EXPECT_GT(compareImages(images[0], Image(images[0].width, images[0].height)).rmse, 0.01);
+        }
+    }
+}
+
 // A point light of attenuation (1, 0, 0) divides by 1 at every sample, so the Raycaster
 // compiles the attenuation out (LIGHT_UNATTENUATED): the same pixels bit for bit as with an
 // attenuation the define does not cover but that is 1 in float at these distances

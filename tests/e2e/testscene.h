@@ -118,11 +118,14 @@ struct SideBySide {
     ImageGrab* cpu;
     std::unique_ptr<Evaluator> ev;
 
-    explicit SideBySide(std::unique_ptr<Processor> src, bool rayTracer = false) {
+    /// `raycaster`: a Raycaster of the test's own (a subclass) in place of a new one.
+    explicit SideBySide(std::unique_ptr<Processor> src, bool rayTracer = false,
+                        std::unique_ptr<Raycaster> raycaster = nullptr) {
         Processor& source = net->addProcessor(std::move(src), "source");
         tf = &add<TransferFunctionSource>(*net, "tf");
         eep = &add<EntryExitPoints>(*net, "eep");
-        if (rayTracer) rc = &add<RayTracer>(*net, "raycaster");
+        if (raycaster) rc = static_cast<Raycaster*>(&net->addProcessor(std::move(raycaster), "raycaster"));
+        else if (rayTracer) rc = &add<RayTracer>(*net, "raycaster");
         else rc = &add<Raycaster>(*net, "raycaster");
         ref = &add<ReferenceRaycaster>(*net, "reference");
         gpu = &add<ImageGrab>(*net, "gpu");
