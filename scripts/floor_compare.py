@@ -6,8 +6,11 @@ first on LUCENT_SHADER_PATH. Rounds alternate the floor and Lucent so that both 
 load; each round's ratio is Lucent's raycaster GPU time per sample taken over the floor's,
 and the table gives the median over the rounds.
 
+--volume FILE measures every row and the floor on that volume in place of the networks' MRI
+(scripts/resample_nifti.py makes the 256^3 one of issue #10's goal).
+
 usage: scripts/floor_compare.py [--lucent build/bin/lucent] [--size 512x512] [--frames 5]
-                                [--rounds 5] [--out out/floor.md]
+                                [--rounds 5] [--out out/floor.md] [--volume FILE]
 """
 import os
 import statistics
@@ -44,12 +47,15 @@ def per_sample(configs):
     return rc["gpu_ms"] * 1e6 / samples, samples
 
 
-def run(lucent, network, values, size, frames, floor):
-    """One bench run of the network with these --vary values, Lucent's shaders or the floor."""
+def run(lucent, network, values, size, frames, floor, volume=None):
+    """One bench run of the network with these --vary values, Lucent's shaders or the floor,
+    on `volume` where given."""
     env = dict(os.environ)
     if floor:
         env["LUCENT_SHADER_PATH"] = FLOOR_SHADERS
     extra = ["--count-samples", "--orbit", "10"]
+    if volume:
+        extra += ["--set", f"source.file={volume}"]
     for v in values:
         extra += ["--vary", v]
     configs, renderer = benchlib.bench(lucent, os.path.join(ROOT, "networks", network), size,
@@ -61,7 +67,11 @@ def main():
     ap = benchlib.parser(__doc__, "out/floor.md")
     ap.add_argument("--size", default="512x512")
     ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--volume", help="a volume file in place of the networks' MRI")
     a = ap.parse_args()
+    if a.volume and not os.path.isfile(a.volume):
+        sys.exit(f"floor_compare: --volume {a.volume}: no such file")
+    volume = os.path.abspath(a.volume) if a.volume else None
     load = os.getloadavg()[0]
     ratios = {label: [] for label, _, _ in MODES}
     lucent_ns = {label: [] for label, _, _ in MODES}
@@ -73,12 +83,12 @@ def main():
         # floor's.
         (f_ns, f_samples), renderer = run(a.lucent, "showcase.xml",
                                           ["raycaster.shading=none", "raycaster.skipEmptyPixels=false"],
-                                          a.size, a.frames, True)
+                                          a.size, a.frames, True, volume)
         floor_ns.append(f_ns)
         counts["floor"] = f_samples
         line = f"round {r + 1}/{a.rounds}: floor {f_ns:.1f} ns/sample"
         for label, network, values in MODES:
-            (ns, samples), _ = run(a.lucent, network, values, a.size, a.frames, False)
+            (ns, samples), _ = run(a.lucent, network, values, a.size, a.frames, False, volume)
             lucent_ns[label].append(ns)
             ratios[label].append(ns / f_ns)
             counts[label] = samples
@@ -86,7 +96,8 @@ def main():
         print(line, file=sys.stderr)
     lines = [benchlib.machine(renderer, load) +
              f"; {a.size}, sample distance 0.5 voxel, median of {a.rounds} rounds, "
-             f"{a.frames} frames each, camera orbiting 10° per frame.", "",
+             f"{a.frames} frames each, camera orbiting 10° per frame" +
+             (f"; volume {os.path.basename(volume)}" if volume else "") + ".", "",
              "| Raycaster | samples per frame | ns per sample (GPU) | / floor |",
              "|---|---|---|---|",
              f"| the floor (`tests/bench/floor`), MRI | {counts['floor'] / 1e6:.1f} M | "

@@ -19,8 +19,11 @@ the same load. Both sides time the same views: from the network's camera, one un
 and then three timed ones, the camera turned by 10° before each; a round's time is their
 median, and the table takes the median over the rounds.
 
+--volume FILE renders an 8-bit NIfTI volume of the same head in place of the networks'
+MRI on both sides (scripts/resample_nifti.py makes the 256^3 one of issue #10's figures).
+
 usage: scripts/vtk_compare.py [--lucent build/bin/lucent] [--size 512] [--rounds 5]
-                              [--out out/vtk-compare] [--markdown FILE]
+                              [--out out/vtk-compare] [--markdown FILE] [--volume FILE]
 """
 import argparse
 import os
@@ -174,8 +177,11 @@ FRAMES = 3    # timed frames per mode and round, on both sides
 ORBIT = 10.0  # degrees the camera turns before every frame
 
 
+VOLUME_SET = []  # ["--set", "source.file=FILE"] with --volume
+
+
 def lucent_bench(lucent, size, network, *varies):
-    extra = [arg for v in varies for arg in ("--vary", v)]
+    extra = [arg for v in varies for arg in ("--vary", v)] + VOLUME_SET
     configs, renderer = benchlib.bench(lucent, network, f"{size}x{size}", FRAMES, "--orbit", str(ORBIT),
                                        *extra)
     return [c["frame_ms_median"] for c in configs], renderer
@@ -188,7 +194,13 @@ def main():
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "vtk-compare"))
     ap.add_argument("--markdown", help="also write the table as Markdown to this file")
+    ap.add_argument("--volume", help="an 8-bit NIfTI volume in place of the networks' MRI")
     a = ap.parse_args()
+    if a.volume:
+        if not os.path.isfile(a.volume):
+            sys.exit(f"vtk_compare: --volume {a.volume}: no such file")
+        a.volume = os.path.abspath(a.volume)
+        VOLUME_SET.extend(["--set", f"source.file={a.volume}"])
     os.makedirs(a.out, exist_ok=True)
     try:
         import vtk  # noqa: F401
@@ -197,6 +209,8 @@ def main():
                  "and /usr/bin/python3")
 
     s = network_settings(NETWORK)
+    if a.volume:
+        s["file"] = a.volume
     scene = VtkScene(s, a.size)
     load = os.getloadavg()[0]
 
@@ -207,7 +221,8 @@ def main():
         scene.save(os.path.join(a.out, f"vtk-{mode}.png"))
         subprocess.run([a.lucent, "run", NETWORK, "--size", f"{a.size}x{a.size}", "--output", a.out,
                         "--set", f"raycaster.shading={'phong' if shaded else 'none'}",
-                        "--set", f"writer.file=lucent-{mode}.png"], check=True, capture_output=True)
+                        "--set", f"writer.file=lucent-{mode}.png", *VOLUME_SET], check=True,
+                       capture_output=True)
         cmp = subprocess.run([a.lucent, "compare", os.path.join(a.out, f"lucent-{mode}.png"),
                               os.path.join(a.out, f"vtk-{mode}.png"), "--diff",
                               os.path.join(a.out, f"diff-{mode}.png")],
