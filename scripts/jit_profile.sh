@@ -7,9 +7,10 @@
 #
 # usage: scripts/jit_profile.sh NETWORK [lucent bench options...]
 #   e.g. scripts/jit_profile.sh networks/mri-precomputed.xml --set gradients.format=unorm8
+# JIT_PROFILE_WAIT=30 waits 30 s instead of 8 before sampling (a 256^3 precompute takes longer).
 # Writes out/jit/annotated.txt (samples, address, instruction) and out/jit/functions.txt.
 set -euo pipefail
-[ $# -ge 1 ] || { sed -n 2,10p "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,11p "$0"; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd)
 lucent=${LUCENT:-$root/build/bin/lucent}
 out=$root/out/jit
@@ -22,7 +23,7 @@ shift
 "$lucent" bench "$net" --size 512x512 --frames 100000 --orbit 10 "$@" >/dev/null 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
-sleep 8  # start-up, shader compilation and warm-up frames
+sleep "${JIT_PROFILE_WAIT:-8}"  # start-up, shader compilation and warm-up frames (longer for big volumes)
 kill -0 $pid 2>/dev/null || { echo "jit_profile: lucent bench ended early" >&2; exit 1; }
 perf record -F 4000 -p $pid -o "$out/perf.data" -- sleep 8 >/dev/null 2>&1
 perf script -i "$out/perf.data" -F ip 2>/dev/null | awk '{print $1}' | sort | uniq -c |
