@@ -252,10 +252,6 @@ double interiorEmptyFraction(const std::vector<std::uint8_t>& occupied, glm::ive
     return span > 0 ? double(empty) / double(span) : 0.0;
 }
 
-OccupancyCache::OccupancyCache(int brickSize, bool octants)
-    : brickSize_(std::max(1, brickSize)), octants_(octants) {}
-OccupancyCache::~OccupancyCache() = default;
-
 std::vector<TextureBox> occupiedCover(const std::vector<std::uint8_t>& occupied, glm::ivec3 bricks,
                                       int brickSize, glm::ivec3 dims, int cellBricks) {
     if (occupied.size() != brickCount(bricks))
@@ -293,6 +289,10 @@ std::vector<TextureBox> occupiedCover(const std::vector<std::uint8_t>& occupied,
             }
     return boxes;
 }
+
+OccupancyCache::OccupancyCache(int brickSize, bool octants)
+    : brickSize_(std::max(1, brickSize)), octants_(octants) {}
+OccupancyCache::~OccupancyCache() = default;
 
 void OccupancyCache::update(const std::shared_ptr<const Volume>& volume, const TransferFunction& tf,
                             double isoValue, double margin) {

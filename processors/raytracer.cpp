@@ -45,6 +45,8 @@ void RayTracer::process(ProcessContext& ctx) {
     frame.directionToTexture = glm::inverse(frame.directionToWorld);
     frame.clipToTexture = glm::inverse(view.textureToClip());
     frame.regions = parseIndexRegions(rt.indexRegions.get());
+    // Every pass's shadow rays keep to llvmpipe's loop limit, as the Raycaster's do.
+    frame.loopBudget = shadowLoopBudget(ctx, in);
     int passes = 0;
     skippedEnds_ = false;
     fixedStep_ = false;
@@ -86,8 +88,7 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     const bool spawn = generation < depth;
     auto defines = definesFor(in);
     if (generation > 0) defines["RAY_INPUT"] = "1";
-    // Every pass's shadow rays keep to llvmpipe's loop limit, as the Raycaster's do.
-    const std::optional<int> loopBudget = shadowLoopBudget(ctx, in);
+    const std::optional<int>& loopBudget = frame.loopBudget;
     if (loopBudget) defines["LOOP_BUDGET"] = "1";
     if (spawn) {
         defines["RAY_SPAWN"] = "1";

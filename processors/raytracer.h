@@ -55,6 +55,9 @@ private:
         glm::mat3 directionToTexture{1.0f};
         glm::mat4 clipToTexture{1.0f};
         std::vector<IndexRegion> regions;
+        /// Not a uniform: every pass's shadow-ray budget on llvmpipe (shadowLoopBudget),
+        /// asked once per frame.
+        std::optional<int> loopBudget;
         void set(Program& program, const RayTracingProperties& rt) const;
     };
     void trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms& frame, int generation,
