@@ -134,6 +134,9 @@ void takeSample(vec2 s) {
     fitSample(s);
 }
 
+// The classified opacity at texture position p: every sample of a ray, the partial step's too.
+float opacityAt(vec3 p) { return classify(transferFunction, sampleIntensity(volume, p)).a; }
+
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
@@ -187,8 +190,7 @@ void main() {
         first = max(skipEmptyFront(o + d * s0, d * (s1 - s0), n, (s1 - s0) / h) - 1, 0);
 #endif
         for (int i = first; i < n; ++i) {
-            float a = classify(transferFunction,
-                               sampleIntensity(volume, o + d * (s0 + (float(i) + 0.5) * h))).a;
+            float a = opacityAt(o + d * (s0 + (float(i) + 0.5) * h));
 #ifdef DSM_FIXED_STEP
             if (a > 0.0) T *= powerOfTwoRoot(max(1.0 - a, 0.0), DSM_FIXED_STEP);
 #else
@@ -200,8 +202,7 @@ void main() {
         countSamples(uint(max(n - first, 0)));
 #ifdef DSM_FIXED_STEP
         if (lastDt > 0.0) {  // the partial step, at its centre
-            float a = classify(transferFunction,
-                               sampleIntensity(volume, o + d * (0.5 * (s0 + float(n) * h + s1)))).a;
+            float a = opacityAt(o + d * (0.5 * (s0 + float(n) * h + s1)));
             if (a > 0.0) T *= pow(max(1.0 - a, 0.0), lastDt);
             s = vec2(s1, T);
             takeSample(s);
