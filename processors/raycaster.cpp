@@ -163,12 +163,13 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     // A point light outside the volume's box sits on no sample: its light and half vectors
     // never wait for a sample's normal (lib/shading.glsl LIGHT_OFF_SAMPLES). A subclass's
     // shaderDefines may decide it itself.
+    const glm::mat4 textureToWorld = volumeTextureToWorld(*in.volume);
     if (defines.count("SHADING") && !defines.count("LIGHT_OFF_SAMPLES") &&
-        lightOffSamples(light.get(), volumeTextureToWorld(*in.volume)))
+        lightOffSamples(light.get(), textureToWorld))
         defines["LIGHT_OFF_SAMPLES"] = "1";
     // An axis-aligned volume of cubic voxels: the gradient's world direction without the
     // matrix (GRADIENT_WORLD_SIGNS).
-    if (needsGradients()) addGradientWorldDefine(defines, volumeTextureToWorld(*in.volume), in.volume->dims());
+    if (needsGradients()) addGradientWorldDefine(defines, textureToWorld, in.volume->dims());
     // A sampling rate of 2^m: whole steps of 2^-m voxels from the entry and one partial step
     // at the end, so that a whole step's opacity correction is m square roots instead of a
     // pow (raycaster.frag FIXED_STEP; 9 % of an unshaded frame). Only where no ray can reach
@@ -287,8 +288,7 @@ double Raycaster::diagonalSamples(const Inputs& in, float rate) const {
     return std::ceil(double(glm::length(glm::vec3(in.volume->dims()))) * double(rate)) + 2.0;
 }
 
-void Raycaster::armLoopBudget(Program& program, int budget) {
-    program.setUniform("loopBudget", budget);
+void Raycaster::resetLoopLimitCounter() {
     resetCounter64(loopLimitCounter_, 1);  // binding 1 in raycaster.frag
 }
 
@@ -338,7 +338,10 @@ void Raycaster::process(ProcessContext& ctx) {
     setUniforms(*program, in);
     bindInputs(in);
     resetSampleCounter();
-    if (loopBudget) armLoopBudget(*program, *loopBudget);
+    if (loopBudget) {
+        program->setUniform("loopBudget", *loopBudget);
+        resetLoopLimitCounter();
+    }
 
     // Where the entry points come from the box's projection (EntryExitPoints), the pass covers
     // only the rectangle around it; the pixels beyond hold the background and the far depth.

@@ -162,9 +162,9 @@ protected:
     std::optional<int> shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const;
     /// The most samples a ray at `rate` can take (along the volume's diagonal).
     double diagonalSamples(const Inputs& in, float rate) const;
-    /// Sets LOOP_BUDGET's uniform and zeroes its pixel counter (SSBO 1) for a pass;
-    /// loopLimitPixels reads the counter after it.
-    void armLoopBudget(Program& program, int budget);
+    /// Zeroes LOOP_BUDGET's pixel counter (SSBO 1) once per frame, before its passes, which
+    /// add to it; loopLimitPixels reads it (a wait for the GPU) once after them.
+    void resetLoopLimitCounter();
     std::uint64_t loopLimitPixels() const;
     /// A warning where the longest rays may pass llvmpipe's loop limit on their own.
     void warnLongRays(ProcessContext& ctx, const Inputs& in) const;

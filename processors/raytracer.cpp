@@ -47,15 +47,14 @@ void RayTracer::process(ProcessContext& ctx) {
     frame.regions = parseIndexRegions(rt.indexRegions.get());
     // Every pass's shadow rays keep to llvmpipe's loop limit, as the Raycaster's do.
     frame.loopBudget = shadowLoopBudget(ctx, in);
+    if (frame.loopBudget) resetLoopLimitCounter();  // every pass adds its pixels
     int passes = 0;
     skippedEnds_ = false;
     fixedStep_ = false;
-    loopBudgeted_ = false;
-    loopLimitPixels_ = 0;
     trace(ctx, in, frame, 0, 0, passes);
     readSampleCounter(ctx);
     warnLongRays(ctx, in);
-    if (loopBudgeted_) reportLoopLimit(ctx, loopLimitPixels_);
+    if (frame.loopBudget) reportLoopLimit(ctx, loopLimitPixels());
     reportSkipping(ctx, skippedEnds_);
     ctx.stats["passes"] = passes;
     ctx.stats["fixedStep"] = fixedStep_ ? 1.0 : 0.0;
@@ -110,10 +109,7 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     setUniforms(*program, in);
     frame.set(*program, rt);
     bindInputs(in);
-    if (loopBudget) {
-        armLoopBudget(*program, *loopBudget);
-        loopBudgeted_ = true;
-    }
+    if (loopBudget) program->setUniform("loopBudget", *loopBudget);
     if (generation > 0) {
         const Generation& g = generations_[std::size_t(generation)];
         g.rays[std::size_t(2 * kind)]->bind(0);
@@ -171,7 +167,6 @@ void RayTracer::trace(ProcessContext& ctx, const Inputs& in, const FrameUniforms
     VertexArray::unbind();
     RenderTarget::deactivate();
     ++passes;
-    if (loopBudget) loopLimitPixels_ += loopLimitPixels();
     // Rendering into a texture and then sampling it needs no barrier (only image stores do).
     if (!spawn) return;
     if (reflect) trace(ctx, in, frame, generation + 1, 0, passes);

@@ -65,8 +65,6 @@ private:
     std::array<Generation, 4> generations_;  // [k]: the rays written by generation k - 1
     bool skippedEnds_ = false;  // a pass of this frame skipped at the rays' ends only
     bool fixedStep_ = false;    // a pass of this frame took whole steps (FIXED_STEP)
-    bool loopBudgeted_ = false;         // a pass of this frame kept its shadow rays to LOOP_BUDGET
-    std::uint64_t loopLimitPixels_ = 0;  // over its passes: pixels whose shadow rays ran out
 };
 
 }  // namespace lucent

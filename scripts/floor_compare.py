@@ -100,7 +100,7 @@ def main():
              (f"; volume {os.path.basename(volume)}" if volume else "") + ".", "",
              "| Raycaster | samples per frame | ns per sample (GPU) | / floor |",
              "|---|---|---|---|",
-             f"| the floor (`tests/bench/floor`), MRI | {counts['floor'] / 1e6:.1f} M | "
+             f"| the floor (`tests/bench/floor`), {os.path.basename(volume) if volume else 'MRI'} | {counts['floor'] / 1e6:.1f} M | "
              f"{statistics.median(floor_ns):.1f} | 1 |"]
     for label, network, values in MODES:
         lines.append(f"| {label} (`{network}`) | {counts[label] / 1e6:.1f} M | "

@@ -430,15 +430,20 @@ vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, Sam
 }
 #endif
 
-// Composites the sample c (classified, shaded, c.a > 0) at ray parameter s over a whole step
-// of stepVoxels voxels: the step's opacity correction, and s as the first contributing
-// sample's parameter (for the depth) where it is the first.
-void compositeStep(inout vec4 acc, inout float firstS, vec4 c, float s, float stepVoxels) {
+// Composites the sample `corrected` (classified, shaded, opacity-corrected for its step, a > 0)
+// at ray parameter s, and keeps s as the first contributing sample's parameter (for the
+// depth) where it is the first.
+void compositeSample(inout vec4 acc, inout float firstS, vec4 corrected, float s) {
     firstS = min(firstS, s);
+    compositeFrontToBack(acc, corrected);
+}
+
+// compositeSample over a whole step of stepVoxels voxels (the loops' samples).
+void compositeStep(inout vec4 acc, inout float firstS, vec4 c, float s, float stepVoxels) {
 #ifdef FIXED_STEP
-    compositeFrontToBack(acc, correctOpacityFixed(c));
+    compositeSample(acc, firstS, correctOpacityFixed(c), s);
 #else
-    compositeFrontToBack(acc, correctOpacity(c, stepVoxels));
+    compositeSample(acc, firstS, correctOpacity(c, stepVoxels), s);
 #endif
 }
 
@@ -718,11 +723,10 @@ void main() {
         float intensity;
         vec4 c = classifyAt(p, texel, intensity);
         if (c.a > 0.0) {
-            firstS = min(firstS, s);
 #if SHADING
             c.rgb = shadeAt(c.rgb, texel, intensity, p, s, x, light);
 #endif
-            compositeFrontToBack(acc, correctOpacity(c, lastStep));
+            compositeSample(acc, firstS, correctOpacity(c, lastStep), s);
         }
         partial = 1;
     }

@@ -146,17 +146,13 @@ OctantCell octantCell(vec3 q, int texel, bvec2 channel) {
     return c;
 }
 
-// The face of c's empty box (its cube, or its sub-brick) that a ray of signs `up` leaves it
-// by (aheadFace, for the cube of the octant ahead) or enters it by (behindFace, for the cube
-// of the octant behind, which the search from the ray's end reads), per axis, in brick units.
-vec3 aheadFace(OctantCell c, bvec3 up) {
+// The face of c's empty box (its cube for the octant of signs `up`, or its sub-brick) that a
+// ray moving into that octant leaves it by, per axis, in brick units. The search from a
+// ray's end reads the cube of the octant behind (signs not(up)): the face it gives there is
+// the one the ray, moving forward, enters that cube by.
+vec3 leavingFace(OctantCell c, bvec3 up) {
     vec3 u = vec3(up);
     return c.d > 0.0 ? c.cell + mix(vec3(1.0 - c.d), vec3(c.d), u) : c.cell + 0.5 * (c.sub + u);
-}
-
-vec3 behindFace(OctantCell c, bvec3 up) {
-    vec3 u = vec3(up);
-    return c.d > 0.0 ? c.cell + mix(vec3(c.d), vec3(1.0 - c.d), u) : c.cell + 0.5 * (c.sub + 1.0 - u);
 }
 
 // emptyRegion by the octant texture: whether p lies in empty space and then a box [lo, hi]
@@ -205,19 +201,24 @@ bool emptyAhead(JumpRay r, vec3 p, out vec3 lo, out vec3 hi) {
 // The last sample inside a brick, for a ray whose sample k sits at k + 0.5 in sample units
 // and leaves the brick at `leave` (same units): at least i, the sample found in the brick, and
 // at most n - 1. Clamped before the conversion to int: a ray almost parallel to a face leaves
-// it at a huge parameter. The jumps of the rays' loops go through here; skipEmptyEnds's
-// octant searches take the same steps in sample units.
+// it at a huge parameter. Every jump forward (the rays' loops, skipEmptyEnds) goes through here.
 int lastSampleInBrick(float leave, int i, int n) {
     return max(int(ceil(clamp(leave - 0.5, 0.0, float(n)))) - 1, i);
 }
 
+// The search from a ray's end (skipEmptyEnds), whose sample end - 1 lies in an empty box the
+// ray enters at `enter` (sample units: sample k at k + 0.5, n of them): the new end, the
+// first sample from there, at most end - 1 and at least `bound`.
+int firstSampleFrom(float enter, int n, int end, int bound) {
+    float e = clamp(enter - 0.5, -1.0, float(n));
+    return max(min(int(floor(e)) + 1, end - 1), bound);
+}
+
 #ifndef SKIP_OCTANTS
-// The search from a ray's end (skipEmptyEnds), whose sample end - 1 lies in the empty box
-// [lo, hi]: the new end, the first of the samples (k at (k + 0.5) / perUnit, n of them) from
-// where the ray enters the box, at most end - 1 and at least `bound`.
+// firstSampleFrom for the empty box [lo, hi] (texture space) of a ray of n samples at
+// (k + 0.5) / perUnit.
 int firstSampleInBox(BoxRay ray, vec3 lo, vec3 hi, float perUnit, int n, int end, int bound) {
-    float enter = clamp(boxEntry(ray, lo, hi) * perUnit - 0.5, -1.0, float(n));
-    return max(min(int(floor(enter)) + 1, end - 1), bound);
+    return firstSampleFrom(boxEntry(ray, lo, hi) * perUnit, n, end, bound);
 }
 
 // The first of the samples [0, n) of a ray at start + dir (i + 0.5) / perUnit that lies in an
@@ -271,7 +272,7 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
     vec3 perQ = mix(vec3(0.0), 1.0 / mix(vec3(1.0), qd, moves), moves);
     // An axis the ray does not move along limits nothing: its crossing lies at -1e30 for the
     // max of the entry and at 1e30 for the min of the exit.
-    vec3 startSamples = start * emptyBrickScale * perQ + 0.5;  // minus 0.5: sample k at k
+    vec3 startSamples = start * emptyBrickScale * perQ;  // sample k at k + 0.5
     vec3 exitBase = mix(vec3(-1e30), startSamples, moves);
     vec3 entryBase = mix(vec3(1e30), startSamples, moves);
     first = 0;
@@ -280,21 +281,18 @@ void skipEmptyEnds(vec3 start, vec3 dir, int n, float perUnit, out int first, ou
     while ((front || back) && first < end) {
         OctantCell f = octantCell(q0 + qd * float(first), octants.aheadTexel, octants.aheadChannel);
         OctantCell b = octantCell(q0 + qd * float(end - 1), octants.behindTexel, octants.behindChannel);
-        // Where the ray leaves the front box and enters the back one, less half a sample.
-        vec3 leaves = aheadFace(f, octants.aheadUp) * perQ - exitBase;
-        vec3 enters = behindFace(b, octants.aheadUp) * perQ - entryBase;
+        // Where the ray leaves the front box and enters the back one, in sample units.
+        vec3 leaves = leavingFace(f, octants.aheadUp) * perQ - exitBase;
+        vec3 enters = leavingFace(b, octants.behindUp) * perQ - entryBase;
         int before = first;
         if (front) {
-            // Every sample up to where the ray leaves the empty box lies in it (clamped before
-            // the conversion to int: a ray almost parallel to a face leaves at a huge
-            // parameter), as lastSampleInBrick.
-            if (f.empty) first = max(int(ceil(clamp(min(leaves.x, min(leaves.y, leaves.z)), 0.0, float(n)))), first + 1);
+            // Every sample up to where the ray leaves the empty box lies in it.
+            if (f.empty) first = lastSampleInBrick(min(leaves.x, min(leaves.y, leaves.z)), first, n) + 1;
             else front = false;
         }
         if (back) {
-            // And every sample from where it enters the box, as firstSampleInBox.
-            float enter = clamp(max(enters.x, max(enters.y, enters.z)), -1.0, float(n));
-            if (b.empty) end = max(min(int(floor(enter)) + 1, end - 1), before);
+            // And every sample from where it enters the box.
+            if (b.empty) end = firstSampleFrom(max(enters.x, max(enters.y, enters.z)), n, end, before);
             else back = false;
         }
     }

@@ -270,18 +270,19 @@ TEST(CliTest, ShadowRaysPastLlvmpipesLoopLimitAreReported) {
 }
 
 // A primary ray whose samples, four loop iterations reserved for each, pass llvmpipe's loop
-// limit may end at it: a 600^3 cube at rate 64 (diagonal 1039 voxels, 66 513 samples) gets
-// a warning, at rate 8 (8 316) none.
+// limit may end at it: a 300^3 cube at rate 32 (diagonal 520 voxels, 16 630 samples: 66 520
+// iterations) gets a warning, at rate 28 (14 551: 58 204) none. The two bracket the limit, so
+// a reserve other than about 4 per sample fails one of them.
 TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
     auto dir = freshDir("longrays");
     const std::string base = "run " + network("procedural-cube.xml") +
-                             " --set source.size=600 --size 8x8 --json --output " + quoted(dir);
-    auto longer = runLucent(base + " --set raycaster.samplingRate=64");
+                             " --set source.size=300 --size 8x8 --json --output " + quoted(dir);
+    auto longer = runLucent(base + " --set raycaster.samplingRate=32");
     ASSERT_EQ(longer.exitCode, 0) << longer.out;
     if (!contains(longer.out, "llvmpipe")) GTEST_SKIP() << "not llvmpipe: no loop limit";
     EXPECT_TRUE(contains(longer.out, "lucent run: warning: 'raycaster' (Raycaster): the longest rays take up "
-                                     "to 66513 samples")) << longer.out;
-    auto shorter = runLucent(base + " --set raycaster.samplingRate=8");
+                                     "to 16630 samples")) << longer.out;
+    auto shorter = runLucent(base + " --set raycaster.samplingRate=28");
     ASSERT_EQ(shorter.exitCode, 0) << shorter.out;
     EXPECT_FALSE(contains(shorter.out, "lucent run: warning")) << shorter.out;
     std::filesystem::remove_all(dir);
