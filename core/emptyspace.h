@@ -128,6 +128,8 @@ public:
     void bind(Program& program) const;
     /// Whether the texture is the octant texture, and made (define SKIP_OCTANTS).
     bool octantsReady() const { return octants_ && texture_ != nullptr; }
+    /// Whether this cache makes the octant texture (the constructor's choice).
+    bool octants() const { return octants_; }
     bool ready() const { return texture_ != nullptr; }
     /// interiorEmptyFraction of the current occupancy.
     double interiorEmptyFraction() const { return interiorEmpty_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/camera.h"
 #include "core/gl/glprogram.h"
@@ -78,12 +79,18 @@ void addShadingDefines(std::map<std::string, std::string>& defines, const Light&
     defines["CAMERA_ORTHOGRAPHIC"] = camera.projection == Camera::Projection::Orthographic ? "1" : "0";
 }
 
-bool lightOffSamples(const Light& light, const glm::mat4& textureToWorld) {
-    if (light.type != Light::Type::Point) return false;
+glm::dvec3 lightInTexture(const Light& light, const glm::mat4& textureToWorld) {
     const glm::dmat4 m(textureToWorld);
     const double det = glm::determinant(m);
-    if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
-    const glm::dvec3 t(glm::inverse(m) * glm::dvec4(glm::dvec3(light.position), 1.0));
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+        return glm::dvec3(std::numeric_limits<double>::quiet_NaN());
+    const bool point = light.type == Light::Type::Point;
+    return glm::dvec3(glm::inverse(m) * glm::dvec4(glm::dvec3(light.position), point ? 1.0 : 0.0));
+}
+
+bool lightOffSamples(const Light& light, const glm::mat4& textureToWorld) {
+    if (light.type != Light::Type::Point) return false;
+    const glm::dvec3 t = lightInTexture(light, textureToWorld);
     if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z)) return false;
     constexpr double kMargin = 1e-3;
     for (int k = 0; k < 3; ++k)
@@ -161,11 +168,8 @@ void setDistantShadingUniforms(Program& program, const Light& l, const Camera& c
 
 void setShadowRayUniforms(Program& program, const Light& l, const glm::mat4& textureToWorld,
                           const ShadowRaySettings& settings) {
-    glm::dmat4 worldToTexture = glm::inverse(glm::dmat4(textureToWorld));
-    bool point = l.type == Light::Type::Point;
-    glm::dvec4 v = worldToTexture * glm::dvec4(glm::dvec3(l.position), point ? 1.0 : 0.0);
-    program.setUniform("shadowLightIsPoint", point ? 1 : 0);
-    program.setUniform("shadowLight", glm::vec3(v));
+    program.setUniform("shadowLightIsPoint", l.type == Light::Type::Point ? 1 : 0);
+    program.setUniform("shadowLight", glm::vec3(lightInTexture(l, textureToWorld)));
     program.setUniform("shadowRate", settings.rate);
     program.setUniform("shadowThreshold", settings.threshold);
     program.setUniform("shadowBias", settings.bias);

@@ -46,6 +46,10 @@ void addGradientWorldDefine(std::map<std::string, std::string>& defines,
 /// both sides of a branch on a uniform). Without them the shader reads the uniforms.
 void addShadingDefines(std::map<std::string, std::string>& defines, const Light& light,
                        const Camera& camera);
+/// The light in the texture space of a volume whose texture-to-world matrix is given: a
+/// point light's position, a directional light's direction towards it (w 0, so the matrix's
+/// translation does not move it). Not finite where the matrix is not invertible.
+glm::dvec3 lightInTexture(const Light& light, const glm::mat4& textureToWorld);
 /// Whether `light` is a point light that lies outside the box textureToWorld([0,1]^3) by more
 /// than a thousandth of the box in texture space, so that no sample of a ray caster (all of
 /// them in the box, to the entry points' rounding) lies within 1e-12 of it: LIGHT_OFF_SAMPLES

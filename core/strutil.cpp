@@ -63,6 +63,10 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
     return out;
 }
 
+void appendUnique(std::vector<std::string>& list, const std::string& s) {
+    if (std::find(list.begin(), list.end(), s) == list.end()) list.push_back(s);
+}
+
 std::string toLower(std::string_view s) {
     std::string out(s);
     for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -40,6 +40,8 @@ std::vector<std::pair<std::string, std::string>> parseKeyValues(
 std::string trim(std::string_view s);
 std::vector<std::string> split(std::string_view s, char sep);
 std::string join(const std::vector<std::string>& parts, const std::string& sep);
+/// Appends s unless `list` already holds it (messages repeated by every frame, said once).
+void appendUnique(std::vector<std::string>& list, const std::string& s);
 std::string toLower(std::string_view s);
 
 }  // namespace lucent

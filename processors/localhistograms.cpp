@@ -139,9 +139,7 @@ void LocalHistograms::compute(ProcessContext& ctx, const Volume& vol, const Loca
     out.bins = bins;
     // The compute shaders where a GPU runs them; on a software rasterizer (llvmpipe) the CPU
     // loops are several times faster (docs/colorbleeding.md).
-    const std::string renderer = ctx.gl ? ctx.gl->renderer() : std::string();
-    const bool software = renderer.find("llvmpipe") != std::string::npos ||
-                          renderer.find("softpipe") != std::string::npos || !ctx.gl;
+    const bool software = !ctx.gl || ctx.gl->isSoftware();
     const bool onGpu = device.get() == "gpu" || (device.get() == "auto" && !software);
     ctx.stats["gpu"] = onGpu ? 1 : 0;
 

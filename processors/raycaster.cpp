@@ -159,7 +159,7 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
     if (defines.count("SKIP_EMPTY") && skipsEndsOnly()) defines["SKIP_ENDS"] = "1";
     // The jumps go by the octant distances (updateOccupancy): the searches for the ends, or
     // the test at every sample.
-    if (defines.count("SKIP_EMPTY") && occupancy_.octantsReady()) defines["SKIP_OCTANTS"] = "1";
+    if (defines.count("SKIP_EMPTY") && occupancy_.octants()) defines["SKIP_OCTANTS"] = "1";
     // A point light outside the volume's box sits on no sample: its light and half vectors
     // never wait for a sample's normal (lib/shading.glsl LIGHT_OFF_SAMPLES). A subclass's
     // shaderDefines may decide it itself.
@@ -179,7 +179,7 @@ std::map<std::string, std::string> Raycaster::definesFor(const Inputs& in) const
         defines["FIXED_STEP"] = std::to_string(*m);
     // The same for the shadow rays (lib/shadowrays.glsl, SHADOW_FIXED_STEP; MAX_SHADOW_SAMPLES 2^16).
     if (auto m = fixedStepExponent(shadowSamplingRate.get(), dims, float(1 << 15));
-        m && (shadows.get() == "opaqueRays" || shadows.get() == "alphaRays") && defines.count("SHADING"))
+        m && castsShadowRays())
         defines["SHADOW_FIXED_STEP"] = std::to_string(*m);
     return defines;
 }
@@ -252,23 +252,33 @@ void Raycaster::updateOccupancy(const Inputs& in) {
 
 namespace {
 
-bool onLlvmpipe(const ProcessContext& ctx) {
-    return ctx.gl && ctx.gl->renderer().find("llvmpipe") != std::string::npos;
+std::optional<int> loopLimit(const ProcessContext& ctx) {
+    return ctx.gl ? ctx.gl->loopIterationLimit() : std::nullopt;
 }
 
 }  // namespace
 
-void Raycaster::warnLongRays(ProcessContext& ctx, const Inputs& in) const {
-    // A ray longer than the limit ends there, whatever the budget of its shadow rays. The
-    // limiter counts a SIMD group's iterations, and every primary step can add forced
+double Raycaster::primaryLoopReserve(const Inputs& in) const {
+    // The limiter counts a SIMD group's iterations, and every primary step can add forced
     // iterations of the loops inside it (a loop whose lanes are all off still runs once):
-    // four per sample are reserved, as for the shadow rays' budget.
-    const double longest = diagonalSamples(in, samplingRate.get());
-    if (onLlvmpipe(ctx) && 4.0 * longest > double(kLlvmpipeLoopLimit))
-        ctx.warnings.push_back("the longest rays take up to " + std::to_string(std::int64_t(longest)) +
-                               " samples, which with the loops inside each step may pass llvmpipe's limit of " +
-                               std::to_string(kLlvmpipeLoopLimit) +
-                               " loop iterations per SIMD group of pixels: such rays end there (lower samplingRate)");
+    // four per sample, and 1024 for the searches and the loops outside the sampling loop.
+    return 4.0 * diagonalSamples(in, samplingRate.get()) + 1024.0;
+}
+
+bool Raycaster::castsShadowRays() const {
+    const std::string& mode = shadows.get();
+    return shading.get() != "none" && (mode == "opaqueRays" || mode == "alphaRays");
+}
+
+void Raycaster::warnLongRays(ProcessContext& ctx, const Inputs& in) const {
+    // A ray longer than the limit ends there, whatever the budget of its shadow rays.
+    const std::optional<int> limit = loopLimit(ctx);
+    if (!limit || primaryLoopReserve(in) <= double(*limit)) return;
+    ctx.warnings.push_back("the longest rays take up to " +
+                           std::to_string(std::int64_t(diagonalSamples(in, samplingRate.get()))) +
+                           " samples, which with the loops inside each step may pass llvmpipe's limit of " +
+                           std::to_string(*limit) +
+                           " loop iterations per SIMD group of pixels: such rays end there (lower samplingRate)");
 }
 
 void Raycaster::reportLoopLimit(ProcessContext& ctx, std::uint64_t pixels) const {
@@ -295,18 +305,16 @@ void Raycaster::resetLoopLimitCounter() {
 std::uint64_t Raycaster::loopLimitPixels() const { return readCounter64(*loopLimitCounter_); }
 
 std::optional<int> Raycaster::shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const {
-    const std::string& mode = shadows.get();
-    if (shading.get() == "none" || (mode != "opaqueRays" && mode != "alphaRays")) return std::nullopt;
-    if (!onLlvmpipe(ctx)) return std::nullopt;
+    const std::optional<int> limit = loopLimit(ctx);
+    if (!castsShadowRays() || !limit) return std::nullopt;
     // The worst case: every sample of the longest ray shaded, each with a shadow ray along
     // the volume's diagonal, of at most twice its samples plus 3 iterations, as
-    // lib/shadowrays.glsl counts them. Each primary step is reserved four iterations: its own
-    // and the forced ones of the loops inside it (a loop whose lanes are all off runs once).
+    // lib/shadowrays.glsl counts them; the primary ray's own iterations are reserved.
     const double primary = diagonalSamples(in, samplingRate.get());
     const double shadow = diagonalSamples(in, shadowSamplingRate.get());
-    const double reserve = 4.0 * primary + 1024.0;
-    if (reserve + primary * 2.0 * (shadow + 3.0) <= double(kLlvmpipeLoopLimit)) return std::nullopt;
-    return int(std::max(0.0, double(kLlvmpipeLoopLimit) - reserve));
+    const double reserve = primaryLoopReserve(in);
+    if (reserve + primary * 2.0 * (shadow + 3.0) <= double(*limit)) return std::nullopt;
+    return int(std::max(0.0, double(*limit) - reserve));
 }
 
 void Raycaster::resetSampleCounter() {

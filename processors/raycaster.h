@@ -17,10 +17,6 @@
 
 namespace lucent {
 
-/// Mesa's llvmpipe ends every loop of a shader invocation once its loops together have run
-/// this many iterations (docs/performance.md, "llvmpipe's loop limit").
-inline constexpr int kLlvmpipeLoopLimit = 65535;
-
 /// Front-to-back direct volume rendering between entry and exit points, with opacity
 /// correction for the sampling rate, early ray termination and optional Blinn-Phong shading
 /// (docs/shading-model.md). Features a network does not use are compiled out of the shader.
@@ -162,6 +158,12 @@ protected:
     std::optional<int> shadowLoopBudget(const ProcessContext& ctx, const Inputs& in) const;
     /// The most samples a ray at `rate` can take (along the volume's diagonal).
     double diagonalSamples(const Inputs& in, float rate) const;
+    /// The loop iterations a primary ray may take with the loops inside its steps, without
+    /// its shadow rays: the part of the loop limit that warnLongRays checks and that
+    /// shadowLoopBudget leaves out.
+    double primaryLoopReserve(const Inputs& in) const;
+    /// Whether the samples cast shadow rays (shadows opaqueRays or alphaRays, and shaded).
+    bool castsShadowRays() const;
     /// Zeroes LOOP_BUDGET's pixel counter (SSBO 1) once per frame, before its passes, which
     /// add to it; loopLimitPixels reads it (a wait for the GPU) once after them.
     void resetLoopLimitCounter();

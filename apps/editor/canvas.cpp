@@ -3,6 +3,7 @@
 #include "core/gl/glcontext.h"
 #include "core/image/image.h"
 #include "core/properties.h"
+#include "core/strutil.h"
 
 #include "apps/editor/canvas.h"
 
@@ -246,6 +247,22 @@ void RenderController::handleReport(const EvaluationReport& report) {
             emit logMessage("evaluation succeeds again", 0);
         lastErrors_ = report.errors;
     }
+    // A warning once while its processor repeats it (every frame of an orbit does), again
+    // once a run of that processor came without it. A processor that did not run this frame
+    // still stands by what it said.
+    std::vector<std::string> standing;
+    for (const std::string& w : lastWarnings_) {
+        const bool rerun = std::any_of(report.runs.begin(), report.runs.end(), [&](const ProcessorRun& run) {
+            return run.ran && run.processor && w.rfind(run.processor->label() + ": ", 0) == 0;
+        });
+        if (!rerun) standing.push_back(w);
+    }
+    for (const std::string& w : report.warnings) {
+        if (std::find(lastWarnings_.begin(), lastWarnings_.end(), w) == lastWarnings_.end())
+            emit logMessage(qstr(w), 1);
+        appendUnique(standing, w);
+    }
+    lastWarnings_ = std::move(standing);
     emit reportReady(report_);
 }
 

@@ -97,6 +97,7 @@ private:
     QTimer timer_;
     int renders_ = 0;
     std::vector<std::string> lastErrors_;
+    std::vector<std::string> lastWarnings_;
     AdaptiveResolution adaptive_;
     bool adaptiveOn_ = true;
     bool interacting_ = false;

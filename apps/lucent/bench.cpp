@@ -19,6 +19,7 @@
 #include "core/networkxml.h"
 #include "core/properties.h"
 #include "core/setspec.h"
+#include "core/strutil.h"
 #include "core/volume.h"
 
 namespace lucent::cli {
@@ -56,7 +57,8 @@ const char* kBenchHelp =
     "JSON: network, gl, renderer, size, frames, warmup, orbit_deg, light_orbit_deg, configs[\n"
     "{values{PROC.PROP: V}, frame_ms_median, frame_ms_p10, frame_ms_p90, gpu_ms_median,\n"
     "samples, samples_per_s, gpu_bytes, volume_bytes, processors[{name, type, runs, cpu_ms, gpu_ms,\n"
-    "gpu_bytes, stats}], error}].\n";
+    "gpu_bytes, stats}], warnings[], error}]. Warnings (each once per configuration) also go\n"
+    "to stderr with the table.\n";
 
 constexpr int kMaxFrames = 100000;
 constexpr long long kMaxConfigs = 10000;
@@ -79,6 +81,7 @@ struct ConfigResult {
     std::int64_t gpuBytes = 0;
     std::int64_t volumeBytes = 0;  // the volumes on the network's outports, each once
     std::string error;
+    std::vector<std::string> warnings;  // ProcessContext::warnings of its frames, each once
 };
 
 /// Bytes of the distinct volumes on the network's outports (host copies; the GPU holds the
@@ -199,6 +202,7 @@ int benchCommand(Args& args) {
         else for (auto* p : l.plan.moving) p->invalidate(InvalidationLevel::InvalidResult);
         if (lightOrbit != 0.0) orbitLights(*l.net, float(lightOrbit), l.lightAxis);
         EvaluationReport rep = l.ev->evaluate(l.plan.targets);
+        for (auto& e : rep.warnings) appendUnique(r.warnings, e);
         if (!rep.ok()) {
             r.error = rep.errors.front();
             return;
@@ -235,6 +239,7 @@ int benchCommand(Args& args) {
         l.lightAxis = firstCameraUp(*l.net);
         // The first evaluation runs everything the frames need (sources, caches).
         EvaluationReport first = l.ev->evaluate(l.plan.targets);
+        for (auto& e : first.warnings) appendUnique(r.warnings, e);
         if (!first.ok()) r.error = first.errors.front();
         r.volumeBytes = volumeBytesOf(*l.net);
         for (int f = 0; f < warmup; ++f) step(c, false);
@@ -304,6 +309,9 @@ int benchCommand(Args& args) {
             w.endObject();
         }
         w.endArray();
+        w.key("warnings").beginArray();
+        for (auto& e : r.warnings) w.value(e);
+        w.endArray();
         if (!r.error.empty()) w.key("error").value(r.error);
         w.endObject();
     }
@@ -323,6 +331,7 @@ int benchCommand(Args& args) {
             for (std::size_t k = 0; k < varies.size(); ++k)
                 label += (label.empty() ? "" : ", ") + varies[k].path + "=" + r.values[k];
             if (!label.empty()) std::printf("\n[%s]\n", label.c_str());
+            for (auto& e : r.warnings) std::fprintf(stderr, "lucent bench: warning: %s\n", e.c_str());
             if (!r.error.empty()) {
                 std::printf("  error: %s\n", r.error.c_str());
                 continue;

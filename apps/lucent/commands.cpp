@@ -234,16 +234,9 @@ int runCommand(Args& args) {
             for (auto& s : thenSets) applySet(*net, s, "--then-set");
         EvaluationReport rep = evaluator.evaluate();
         frameMs.push_back(rep.wallMs);
-        for (auto& e : rep.errors) {
-            if (std::find(errors.begin(), errors.end(), e) == errors.end()) errors.push_back(e);
-        }
-        for (auto& e : rep.warnings) {
-            if (std::find(warnings.begin(), warnings.end(), e) == warnings.end()) warnings.push_back(e);
-        }
-        for (auto& o : rep.outputs) {
-            std::string s = o.string();
-            if (std::find(outputs.begin(), outputs.end(), s) == outputs.end()) outputs.push_back(s);
-        }
+        for (auto& e : rep.errors) appendUnique(errors, e);
+        for (auto& e : rep.warnings) appendUnique(warnings, e);
+        for (auto& o : rep.outputs) appendUnique(outputs, o.string());
         for (auto& r : rep.runs) {
             Stats& s = stats[r.processor];
             s.gpuBytes = r.gpuBytes;

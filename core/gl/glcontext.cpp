@@ -114,6 +114,17 @@ std::string GLContext::renderer() const {
     return s ? reinterpret_cast<const char*>(s) : "";
 }
 
+bool GLContext::isLlvmpipe() const { return renderer().find("llvmpipe") != std::string::npos; }
+
+bool GLContext::isSoftware() const {
+    return isLlvmpipe() || renderer().find("softpipe") != std::string::npos;
+}
+
+std::optional<int> GLContext::loopIterationLimit() const {
+    if (isLlvmpipe()) return kLlvmpipeLoopLimit;
+    return std::nullopt;
+}
+
 std::string GLContext::checkErrors() {
     std::string errors;
     // Bounded: a lost context may report errors forever.

@@ -4,6 +4,7 @@
 // initialized, so any GL call works.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,11 @@ public:
 };
 
 enum class GLBackend { OSMesa, EGL };
+
+/// Mesa's llvmpipe ends every loop of a shader invocation once its loops together have run
+/// this many iterations, counted per SIMD group of invocations (docs/performance.md,
+/// "llvmpipe's loop limit").
+inline constexpr int kLlvmpipeLoopLimit = 65535;
 
 /// "osmesa" / "egl"; parse throws std::invalid_argument naming the allowed values.
 const char* glBackendName(GLBackend b);
@@ -32,6 +38,14 @@ public:
     virtual void makeCurrent() = 0;
     std::string version() const;   // GL_VERSION
     std::string renderer() const;  // GL_RENDERER
+    /// Mesa's llvmpipe, which runs the shaders on the CPU: loops and branches are masks, and
+    /// its loop limit holds (loopIterationLimit).
+    bool isLlvmpipe() const;
+    /// A rasterizer in software (llvmpipe, softpipe): CPU code may beat its compute shaders.
+    bool isSoftware() const;
+    /// The iterations after which the driver ends a shader's loop, where it has such a limit
+    /// (llvmpipe: kLlvmpipeLoopLimit); nothing elsewhere.
+    std::optional<int> loopIterationLimit() const;
 
     /// Label used for KHR_debug messages and glGetError reports, normally the processor
     /// being run ("'rc' (Raycaster)"). The evaluator sets it around each processor.

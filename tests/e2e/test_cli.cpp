@@ -269,10 +269,11 @@ TEST(CliTest, ShadowRaysPastLlvmpipesLoopLimitAreReported) {
     std::filesystem::remove_all(dir);
 }
 
-// A primary ray whose samples, four loop iterations reserved for each, pass llvmpipe's loop
-// limit may end at it: a 300^3 cube at rate 32 (diagonal 520 voxels, 16 630 samples: 66 520
-// iterations) gets a warning, at rate 28 (14 551: 58 204) none. The two bracket the limit, so
-// a reserve other than about 4 per sample fails one of them.
+// A primary ray whose samples, four loop iterations reserved for each and 1024 for the rest
+// of the shader, pass llvmpipe's loop limit may end at it: a 300^3 cube at rate 32 (diagonal
+// 520 voxels, 16 630 samples: 67 544 iterations) gets a warning, at rate 28 (14 551: 59 228)
+// none. The two bracket the limit, so a reserve other than about 4 per sample fails one of
+// them. `lucent bench` reports the warning too, once, in its JSON and with its table.
 TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
     auto dir = freshDir("longrays");
     const std::string base = "run " + network("procedural-cube.xml") +
@@ -285,5 +286,19 @@ TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
     auto shorter = runLucent(base + " --set raycaster.samplingRate=28");
     ASSERT_EQ(shorter.exitCode, 0) << shorter.out;
     EXPECT_FALSE(contains(shorter.out, "lucent run: warning")) << shorter.out;
+    const std::string bench = "bench " + network("procedural-cube.xml") +
+                              " --set source.size=300 --size 8x8 --frames 2 --warmup 1 --orbit 10";
+    auto benchJson = runLucent(bench + " --json --set raycaster.samplingRate=32");
+    ASSERT_EQ(benchJson.exitCode, 0) << benchJson.out;
+    const std::string warning = "'raycaster' (Raycaster): the longest rays take up to 16630 samples";
+    EXPECT_TRUE(contains(benchJson.out, "\"warnings\":[\"" + warning)) << benchJson.out;
+    const std::size_t once = benchJson.out.find(warning);
+    EXPECT_EQ(benchJson.out.find(warning, once + 1), std::string::npos) << benchJson.out;
+    auto benchTable = runLucent(bench + " --set raycaster.samplingRate=32");
+    ASSERT_EQ(benchTable.exitCode, 0) << benchTable.out;
+    EXPECT_TRUE(contains(benchTable.out, "lucent bench: warning: " + warning)) << benchTable.out;
+    auto benchShorter = runLucent(bench + " --json --set raycaster.samplingRate=28");
+    ASSERT_EQ(benchShorter.exitCode, 0) << benchShorter.out;
+    EXPECT_TRUE(contains(benchShorter.out, "\"warnings\":[]")) << benchShorter.out;
     std::filesystem::remove_all(dir);
 }

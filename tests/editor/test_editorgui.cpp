@@ -257,6 +257,42 @@ private slots:
         QVERIFY(window_->renderer().lastReport().ok());
     }
 
+    // A processor's warnings reach the log too: once while its runs repeat them (a frame in
+    // which it does not run says nothing either way), again where one comes back after a run
+    // without it.
+    void warningsGoToTheLogOnce() {
+        QVERIFY(window_->openFile(QString(LUCENT_SOURCE_DIR) + "/networks/procedural-cube.xml"));
+        RenderController& r = window_->renderer();
+        QSignalSpy logged(&r, &RenderController::logMessage);
+        auto warnings = [&] {
+            int n = 0;
+            for (const QList<QVariant>& m : logged)
+                if (m.at(1).toInt() == 1 && m.at(0).toString().contains("the longest rays take up to")) ++n;
+            return n;
+        };
+        QVERIFY(window_->document().setProperty("source.size", "300"));
+        QVERIFY(window_->document().setProperty("raycaster.samplingRate", "32"));  // 16 630 samples
+        r.renderNow();
+        QVERIFY(r.lastReport().ok());
+        if (!gl_->isLlvmpipe()) QSKIP("not llvmpipe: no loop limit");
+        QCOMPARE(r.lastReport().warnings.size(), std::size_t(1));
+        QCOMPARE(warnings(), 1);
+        r.renderNow();  // nothing changed: nothing runs
+        QCOMPARE(warnings(), 1);
+        QVERIFY(window_->document().setProperty("raycaster.background", "0 0 0.5 1"));
+        r.renderNow();  // the raycaster runs again and says the same
+        QCOMPARE(r.lastReport().warnings.size(), std::size_t(1));
+        QCOMPARE(warnings(), 1);
+        QVERIFY(window_->document().setProperty("raycaster.samplingRate", "4"));
+        r.renderNow();
+        QVERIFY(r.lastReport().warnings.empty());
+        QVERIFY(window_->document().setProperty("raycaster.samplingRate", "32"));
+        r.renderNow();
+        QCOMPARE(warnings(), 2);
+        const QString log = window_->findChild<QPlainTextEdit*>()->toPlainText();
+        QVERIFY2(log.contains("'raycaster' (Raycaster): the longest rays"), qPrintable(log));
+    }
+
 private:
     ProcessorRegistry registry_;
     std::unique_ptr<GLContext> gl_;

@@ -77,6 +77,10 @@ TEST_P(GLContextTest, Reports45CoreLlvmpipe) {
     EXPECT_EQ(ctx_->backend(), GetParam());
     EXPECT_NE(ctx_->version().find("4.5 (Core Profile)"), std::string::npos) << ctx_->version();
     EXPECT_NE(ctx_->renderer().find("llvmpipe"), std::string::npos) << ctx_->renderer();
+    // What the processors ask instead of reading the renderer string themselves.
+    EXPECT_TRUE(ctx_->isLlvmpipe());
+    EXPECT_TRUE(ctx_->isSoftware());
+    EXPECT_EQ(ctx_->loopIterationLimit(), std::optional<int>(kLlvmpipeLoopLimit));
     GLint mask = 0;
     glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
     EXPECT_TRUE(mask & GL_CONTEXT_CORE_PROFILE_BIT);
