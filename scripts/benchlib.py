@@ -46,6 +46,25 @@ def parser(doc, out):
     return ap
 
 
+def add_volume_option(ap, what="a volume file"):
+    """--volume FILE: `what` in place of the networks' MRI (volume_of, volume_set)."""
+    ap.add_argument("--volume", help=f"{what} in place of the networks' MRI")
+
+
+def volume_of(a, script):
+    """The --volume file as an absolute path, or None; exits naming `script` where it is missing."""
+    if not a.volume:
+        return None
+    if not os.path.isfile(a.volume):
+        sys.exit(f"{script}: --volume {a.volume}: no such file")
+    return os.path.abspath(a.volume)
+
+
+def volume_set(volume):
+    """The `lucent run`/`lucent bench` options that load `volume` (None: none)."""
+    return ["--set", f"source.file={volume}"] if volume else []
+
+
 def machine(renderer, load, extra=""):
     """The "Machine: ..." line of a table: CPU, cores, GL renderer, date, load when it started."""
     return (f"Machine: {cpu_model()}, {os.cpu_count()} cores, {renderer}; {extra}"

@@ -53,9 +53,7 @@ def run(lucent, network, values, size, frames, floor, volume=None):
     env = dict(os.environ)
     if floor:
         env["LUCENT_SHADER_PATH"] = FLOOR_SHADERS
-    extra = ["--count-samples", "--orbit", "10"]
-    if volume:
-        extra += ["--set", f"source.file={volume}"]
+    extra = ["--count-samples", "--orbit", "10", *benchlib.volume_set(volume)]
     for v in values:
         extra += ["--vary", v]
     configs, renderer = benchlib.bench(lucent, os.path.join(ROOT, "networks", network), size,
@@ -67,11 +65,9 @@ def main():
     ap = benchlib.parser(__doc__, "out/floor.md")
     ap.add_argument("--size", default="512x512")
     ap.add_argument("--rounds", type=int, default=5)
-    ap.add_argument("--volume", help="a volume file in place of the networks' MRI")
+    benchlib.add_volume_option(ap)
     a = ap.parse_args()
-    if a.volume and not os.path.isfile(a.volume):
-        sys.exit(f"floor_compare: --volume {a.volume}: no such file")
-    volume = os.path.abspath(a.volume) if a.volume else None
+    volume = benchlib.volume_of(a, "floor_compare")
     load = os.getloadavg()[0]
     ratios = {label: [] for label, _, _ in MODES}
     lucent_ns = {label: [] for label, _, _ in MODES}

@@ -177,11 +177,8 @@ FRAMES = 3    # timed frames per mode and round, on both sides
 ORBIT = 10.0  # degrees the camera turns before every frame
 
 
-VOLUME_SET = []  # ["--set", "source.file=FILE"] with --volume
-
-
-def lucent_bench(lucent, size, network, *varies):
-    extra = [arg for v in varies for arg in ("--vary", v)] + VOLUME_SET
+def lucent_bench(lucent, size, volume, network, *varies):
+    extra = [arg for v in varies for arg in ("--vary", v)] + benchlib.volume_set(volume)
     configs, renderer = benchlib.bench(lucent, network, f"{size}x{size}", FRAMES, "--orbit", str(ORBIT),
                                        *extra)
     return [c["frame_ms_median"] for c in configs], renderer
@@ -194,13 +191,9 @@ def main():
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "vtk-compare"))
     ap.add_argument("--markdown", help="also write the table as Markdown to this file")
-    ap.add_argument("--volume", help="an 8-bit NIfTI volume in place of the networks' MRI")
+    benchlib.add_volume_option(ap, "an 8-bit NIfTI volume of the same head")
     a = ap.parse_args()
-    if a.volume:
-        if not os.path.isfile(a.volume):
-            sys.exit(f"vtk_compare: --volume {a.volume}: no such file")
-        a.volume = os.path.abspath(a.volume)
-        VOLUME_SET.extend(["--set", f"source.file={a.volume}"])
+    volume = benchlib.volume_of(a, "vtk_compare")
     os.makedirs(a.out, exist_ok=True)
     try:
         import vtk  # noqa: F401
@@ -209,8 +202,8 @@ def main():
                  "and /usr/bin/python3")
 
     s = network_settings(NETWORK)
-    if a.volume:
-        s["file"] = a.volume
+    if volume:
+        s["file"] = volume
     scene = VtkScene(s, a.size)
     load = os.getloadavg()[0]
 
@@ -221,7 +214,7 @@ def main():
         scene.save(os.path.join(a.out, f"vtk-{mode}.png"))
         subprocess.run([a.lucent, "run", NETWORK, "--size", f"{a.size}x{a.size}", "--output", a.out,
                         "--set", f"raycaster.shading={'phong' if shaded else 'none'}",
-                        "--set", f"writer.file=lucent-{mode}.png", *VOLUME_SET], check=True,
+                        "--set", f"writer.file=lucent-{mode}.png", *benchlib.volume_set(volume)], check=True,
                        capture_output=True)
         cmp = subprocess.run([a.lucent, "compare", os.path.join(a.out, f"lucent-{mode}.png"),
                               os.path.join(a.out, f"vtk-{mode}.png"), "--diff",
@@ -236,19 +229,19 @@ def main():
     for r in range(a.rounds):
         for mode, shaded in (("unshaded", False), ("phong", True)):
             vtk_ms[mode].append(scene.frames(shaded, FRAMES, ORBIT))
-        (none_ms, phong_ms), renderer = lucent_bench(a.lucent, a.size, NETWORK,
+        (none_ms, phong_ms), renderer = lucent_bench(a.lucent, a.size, volume, NETWORK,
                                                      "raycaster.shading=none,phong")
         lucent_ms["unshaded"].append(none_ms)
         lucent_ms["phong"].append(phong_ms)
         # The product runs (float16, exact), (float16, distant), (unorm8, exact), (unorm8,
         # distant): the first is the exact shader, the last VTK's approximations.
-        pre, _ = lucent_bench(a.lucent, a.size, PRECOMPUTED, "gradients.format=float16,unorm8",
+        pre, _ = lucent_bench(a.lucent, a.size, volume, PRECOMPUTED, "gradients.format=float16,unorm8",
                               "raycaster.lighting=exact,distant")
         pre_ms, quantised_ms, approx_ms = pre[0], pre[2], pre[3]
         lucent_ms["precomputed"].append(pre_ms)
         lucent_ms["quantised"].append(quantised_ms)
         lucent_ms["approximated"].append(approx_ms)
-        (sv_ms,), _ = lucent_bench(a.lucent, a.size, SHADOWED, "raycaster.shadows=shadowVolume")
+        (sv_ms,), _ = lucent_bench(a.lucent, a.size, volume, SHADOWED, "raycaster.shadows=shadowVolume")
         lucent_ms["shadowVolume"].append(sv_ms)
         print(f"round {r + 1}/{a.rounds}: VTK {vtk_ms['unshaded'][-1]:.0f}/{vtk_ms['phong'][-1]:.0f} ms, "
               f"Lucent {none_ms:.0f}/{phong_ms:.0f}/{pre_ms:.0f}/{approx_ms:.0f}/{sv_ms:.0f} ms",

@@ -22,7 +22,8 @@
 #include "processors/deepshadowmapper.h"
 #include "processors/shadowmapper.h"
 #include "processors/shadowvolume.h"
-#include "testscene.h"
+#include "tests/e2e/testscene.h"
+#include "tests/e2e/testshaders.h"
 
 namespace lucent::test {
 namespace {
@@ -32,9 +33,6 @@ namespace {
 /// occupancy of `cache` bound, and returns the `outFloats` floats it wrote.
 std::vector<float> runPointShader(ShaderManager& shaders, const char* name, const OccupancyCache& cache,
                                   glm::vec3 dims, const std::vector<glm::vec4>& points, std::size_t outFloats) {
-    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
-    in.setData(points.size() * sizeof(glm::vec4), points.data());
-    out.setData(outFloats * sizeof(float), nullptr);
     ProgramSpec spec;
     spec.compute = name;
     auto program = shaders.program(spec);
@@ -42,13 +40,7 @@ std::vector<float> runPointShader(ShaderManager& shaders, const char* name, cons
     program->setUniform("volumeDims", dims);
     program->setUniform("count", int(points.size()));
     cache.bind(*program);
-    in.bindBase(1);
-    out.bindBase(2);
-    program->dispatch(GLuint((points.size() + 15) / 16));
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<float> got(outFloats);
-    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(float)), got.data());
-    return got;
+    return test::runOverBuffers<float>(*program, points, outFloats, GLuint((points.size() + 15) / 16));
 }
 
 /// A 46^3 binary volume, opaque (255) on voxels 12-31 along every axis: a block whose faces
@@ -490,9 +482,8 @@ TEST(EmptySpaceSkipping, BrickRangesAndOccupancy) {
 // with 6 voxels along x, 4^3 bricks and 2^3 sub-bricks, x = 1 once fell into a sub-brick past
 // the volume (no bit: "empty") while its sample read the opaque voxel x = 5.
 TEST(EmptySpaceSkipping, PointsOnTheFarFaceBelongToTheLastVoxel) {
-    auto gl = GLContext::create(GLBackend::OSMesa);
-    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
-                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    test::TestShaderGL g;
+    ShaderManager& shaders = g.shaders;
     auto volume = std::make_shared<Volume>(glm::ivec3(6), VoxelType::UInt8);
     for (int z = 0; z < 6; ++z)
         for (int y = 0; y < 6; ++y)
@@ -522,8 +513,6 @@ TEST(EmptySpaceSkipping, PointsOnTheFarFaceBelongToTheLastVoxel) {
     for (std::size_t k = 0; k < queries.size(); ++k)
         EXPECT_EQ(got[k], queries[k].empty) << "point " << k << " (" << queries[k].p.x << ", "
                                             << queries[k].p.y << ", " << queries[k].p.z << ")";
-    EXPECT_EQ(gl->checkErrors(), "");
-    shaders.clear();
 }
 
 // emptyOctant, which every jump of the Raycaster's takes, says a point is empty exactly where
@@ -533,9 +522,8 @@ TEST(EmptySpaceSkipping, PointsOnTheFarFaceBelongToTheLastVoxel) {
 // checked against the CPU's occupancy of 4^3 bricks and 2^3 sub-bricks. It fails with the
 // cube on the wrong side of its brick, which no image shows (the jump is then one brick).
 TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
-    auto gl = GLContext::create(GLBackend::OSMesa);
-    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
-                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    test::TestShaderGL g;
+    ShaderManager& shaders = g.shaders;
     const glm::ivec3 dims(26, 23, 21);
     auto volume = std::make_shared<Volume>(dims, VoxelType::UInt8);
     std::fill_n(volume->as<std::uint8_t>(), volume->voxelCount(), std::uint8_t(0));
@@ -605,8 +593,6 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
     }
     EXPECT_GT(empties, 300);
     EXPECT_GT(cubes, 250);
-    EXPECT_EQ(gl->checkErrors(), "");
-    shaders.clear();
 }
 
 // The brick jumps' slab test on a ray prepared once (BoxRay: 1/d per axis) gives the general
@@ -614,9 +600,8 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
 // the ray does not move (0, -0, NaN) limits neither. A short jump would only cost iterations,
 // which no image or sample count shows: this compares the parameters themselves.
 TEST(EmptySpaceSkipping, BoxRayJumpsAsTheGeneralSlabTest) {
-    auto gl = GLContext::create(GLBackend::OSMesa);
-    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
-                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    test::TestShaderGL g;
+    ShaderManager& shaders = g.shaders;
     struct Case {
         glm::vec4 o, d, lo, hi;
     };
@@ -632,20 +617,12 @@ TEST(EmptySpaceSkipping, BoxRayJumpsAsTheGeneralSlabTest) {
         {{0.45f, 0.5f, 0.55f, 0}, {0.3f, -0.7f, 0.2f, 0}, lo, hi},    // from inside
         {{0.4f, 0.5f, 0.5f, 0}, {0.0f, 1e-3f, 0.0f, 0}, lo, hi},      // on a face, grazing
     };
-    Buffer in(GL_SHADER_STORAGE_BUFFER), out(GL_SHADER_STORAGE_BUFFER);
-    in.setData(cases.size() * sizeof(Case), cases.data());
-    out.setData(cases.size() * sizeof(glm::vec4), nullptr);
     ProgramSpec spec;
     spec.compute = "boxray.comp";
     auto program = shaders.program(spec);
     program->use();
     program->setUniform("count", int(cases.size()));
-    in.bindBase(1);
-    out.bindBase(2);
-    program->dispatch(1);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<glm::vec4> got(cases.size());
-    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(got.size() * sizeof(glm::vec4)), got.data());
+    const std::vector<glm::vec4> got = test::runOverBuffers<glm::vec4>(*program, cases, cases.size(), 1);
     const auto close = [](float a, float b) {
         return a == b || std::abs(a - b) <= 1e-6f * std::max(std::abs(a), std::abs(b));
     };
@@ -660,8 +637,6 @@ TEST(EmptySpaceSkipping, BoxRayJumpsAsTheGeneralSlabTest) {
     EXPECT_NEAR(got[4].w, 0.3f, 1e-6f);
     EXPECT_EQ(got[5].z, 1e30f);
     EXPECT_EQ(got[5].w, -1e30f);
-    EXPECT_EQ(gl->checkErrors(), "");
-    shaders.clear();
 }
 
 // The ranges (read one axis at a time) are the min and max over each brick and its apron

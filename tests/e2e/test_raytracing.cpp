@@ -204,7 +204,7 @@ TEST(RayTracer, IndexRegionsAreCheckedWithTheirPlace) {
 // reference's converged hits and analytic normals. Measured RMSE 1.3e-3 and 1.7e-3 (max
 // 0.014 and 0.056, at the silhouette where a reflected ray grazes the surface); bound 5e-3.
 TEST(RayTracer, MirrorSphereMatchesTheReference) {
-    SideBySide s(generatedVolume("sphere", 32), true);
+    SideBySide s(generatedVolume("sphere", 32), std::make_unique<RayTracer>());
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString(kSphereTF);
     s.eep->camera.fromString("eye=1.5 2 3.5;center=0 0 0;up=0 1 0;fovy=35");
@@ -227,7 +227,7 @@ TEST(RayTracer, MirrorSphereMatchesTheReference) {
 // normals turn fast at the sphere's rim: a few rays take another path, but the
 // image agrees to measured RMSE 0.012 (max 0.35); bound 0.03.
 TEST(RayTracer, GlassSphereMatchesTheReference) {
-    SideBySide s(generatedVolume("glass-cornell", 48), true);
+    SideBySide s(generatedVolume("glass-cornell", 48), std::make_unique<RayTracer>());
     s.net->setImageSize({48, 48});
     s.tf->keys.fromString(
         "0 1 0.25 0.2 0.5; 0.15 1 0.25 0.2 0.5; 0.2 0.25 1 0.3 0.5; 0.3 0.25 1 0.3 0.5; "

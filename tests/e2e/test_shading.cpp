@@ -540,7 +540,7 @@ TEST(ShadingTest, HalfVectorsBeforeTheFetchKeepThePixels) {
             for (int k = 0; k < 2; ++k) {
                 auto probe = std::make_unique<LightDefineProbe>(k == 1);
                 LightDefineProbe* rc = probe.get();
-                SideBySide s(sphereSource(32), false, std::move(probe));
+                SideBySide s(sphereSource(32), std::move(probe));
                 phongSphere(s);
                 s.rc->shininess.set(20.0f);
                 s.rc->light.fromString(light);

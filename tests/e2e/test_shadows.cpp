@@ -16,6 +16,7 @@
 #include "core/transferfunction.h"
 #include "tests/common/referencecacheenv.h"
 #include "tests/e2e/testscene.h"
+#include "tests/e2e/testshaders.h"
 #include "processors/deepshadowmapper.h"
 #include "processors/shadowmapper.h"
 #include "processors/shadowvolume.h"
@@ -162,9 +163,8 @@ TEST(ShadowMapTest, ConvergesToTheOpaqueReference) {
 // edge; its depths are 0.25, 0.5 or 0.75 at random against a query depth of 0.5, so equal
 // depths count as lit. Radii 1 to 3 gather 2x2 texels at a time, 0 fetches one.
 TEST(ShadowMapTest, LookupIsTheBoxFilterOfClampedTexels) {
-    auto gl = GLContext::create(GLBackend::OSMesa);
-    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
-                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    test::TestShaderGL g;
+    ShaderManager& shaders = g.shaders;
     const glm::ivec2 mapSize(13, 11), grid(40, 36);
     std::vector<float> map(mapSize.x * mapSize.y);
     std::uint32_t state = 12345;
@@ -211,8 +211,6 @@ TEST(ShadowMapTest, LookupIsTheBoxFilterOfClampedTexels) {
             }
         EXPECT_EQ(mismatches, 0) << "radius " << r;
     }
-    EXPECT_EQ(gl->checkErrors(), "");
-    shaders.clear();
 }
 
 // An alpha shadow ray through a constant medium of opacity a per voxel leaves
@@ -221,9 +219,8 @@ TEST(ShadowMapTest, LookupIsTheBoxFilterOfClampedTexels) {
 // steps (rate 3). The heights are no whole number of steps below the face toward the
 // light, so the test fails without the partial step.
 TEST(ShadowRaysTest, AlphaRaysFollowBeerLambertInEveryStepDivision) {
-    auto gl = GLContext::create(GLBackend::OSMesa);
-    ShaderManager shaders({std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/data/shaders",
-                           std::filesystem::path(LUCENT_SOURCE_DIR) / "shaders"});
+    test::TestShaderGL g;
+    ShaderManager& shaders = g.shaders;
     const int n = 16;
     std::vector<std::uint8_t> voxels(std::size_t(n * n * n), 128);
     Texture3D volumeTexture(glm::ivec3(n), GL_R8, GL_RED, GL_UNSIGNED_BYTE, voxels.data());
@@ -257,8 +254,6 @@ TEST(ShadowRaysTest, AlphaRaysFollowBeerLambertInEveryStepDivision) {
             EXPECT_NEAR(got[std::size_t(k)], want, 3e-5) << "rate " << rate << ", z " << z;
         }
     }
-    EXPECT_EQ(gl->checkErrors(), "");
-    shaders.clear();
 }
 
 // Changing only the filter re-uses the rendered map; a camera move re-runs neither.

@@ -118,15 +118,13 @@ struct SideBySide {
     ImageGrab* cpu;
     std::unique_ptr<Evaluator> ev;
 
-    /// `raycaster`: a Raycaster of the test's own (a subclass) in place of a new one.
-    explicit SideBySide(std::unique_ptr<Processor> src, bool rayTracer = false,
-                        std::unique_ptr<Raycaster> raycaster = nullptr) {
+    /// `raycaster`: the GPU side, a Raycaster or a subclass of it (a RayTracer, a test's probe).
+    explicit SideBySide(std::unique_ptr<Processor> src,
+                        std::unique_ptr<Raycaster> raycaster = std::make_unique<Raycaster>()) {
         Processor& source = net->addProcessor(std::move(src), "source");
         tf = &add<TransferFunctionSource>(*net, "tf");
         eep = &add<EntryExitPoints>(*net, "eep");
-        if (raycaster) rc = static_cast<Raycaster*>(&net->addProcessor(std::move(raycaster), "raycaster"));
-        else if (rayTracer) rc = &add<RayTracer>(*net, "raycaster");
-        else rc = &add<Raycaster>(*net, "raycaster");
+        rc = static_cast<Raycaster*>(&net->addProcessor(std::move(raycaster), "raycaster"));
         ref = &add<ReferenceRaycaster>(*net, "reference");
         gpu = &add<ImageGrab>(*net, "gpu");
         cpu = &add<ImageGrab>(*net, "cpu");

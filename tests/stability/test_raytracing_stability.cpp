@@ -40,7 +40,7 @@ protected:
     double check(const Case& c) {
         auto feed = std::make_unique<VolumeFeed>();
         feed->volume = c.volume;
-        SideBySide s(std::move(feed), true);
+        SideBySide s(std::move(feed), std::make_unique<RayTracer>());
         s.net->setImageSize({32, 32});
         s.tf->keys.fromString(c.tf);
         s.eep->camera.fromString(c.camera);
