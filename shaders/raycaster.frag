@@ -430,6 +430,48 @@ vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, Sam
 }
 #endif
 
+// One sample's state through its steps: its place on the ray (placeSample), its value and
+// classification (classifySample), its shading (shadeSample). The pair loop takes each step
+// for both of its samples before the next; the other loops and the partial step take them in
+// turn. The ray's start and direction, in texture and (SHADING) world space, are set once per
+// ray.
+vec3 rayStart = vec3(0.0), rayDir = vec3(0.0);  // initialized: Mesa warns of globals it cannot see set
+#if SHADING
+vec3 rayWorldStart = vec3(0.0), rayWorldDir = vec3(0.0);
+#endif
+struct RaySample {
+    float s;         // ray parameter
+    vec3 p;          // texture-space position
+#if SHADING
+    vec3 x;          // world position
+    SampleLight light;
+#endif
+    vec4 texel;      // classifyAt's
+    float intensity;
+    vec4 c;          // classified, then shaded
+};
+
+// The sample at ray parameter s, and (SHADING) its light, which needs only its position: it
+// is computed before the fetch, whose latency it overlaps.
+RaySample placeSample(float s) {
+    RaySample r;
+    r.s = s;
+    r.p = rayStart + rayDir * s;
+#if SHADING
+    r.x = rayWorldStart + rayWorldDir * s;
+    r.light = sampleLight(r.x);
+#endif
+    return r;
+}
+
+void classifySample(inout RaySample r) { r.c = classifyAt(r.p, r.texel, r.intensity); }
+
+void shadeSample(inout RaySample r) {
+#if SHADING
+    r.c.rgb = shadeAt(r.c.rgb, r.texel, r.intensity, r.p, r.s, r.x, r.light);
+#endif
+}
+
 // Composites the sample `corrected` (classified, shaded, opacity-corrected for its step, a > 0)
 // at ray parameter s, and keeps s as the first contributing sample's parameter (for the
 // depth) where it is the first.
@@ -565,8 +607,8 @@ void main() {
     int taken = end;
 #if SHADING
     // World positions along the ray (textureToWorld is affine): one multiply-add a sample.
-    vec3 worldStart = (textureToWorld * vec4(start, 1.0)).xyz;
-    vec3 worldDir = mat3(textureToWorld) * dir;
+    rayWorldStart = (textureToWorld * vec4(start, 1.0)).xyz;
+    rayWorldDir = mat3(textureToWorld) * dir;
 #if LIGHT_MAP_AFFINE
     beginLightRay(start, dir);
 #endif
@@ -579,11 +621,13 @@ void main() {
     // the exact shader's -viewDirection (lighting = distant is exact against it for a
     // directional light, to the last bit).
     rayViewVector = shadeOrthographic ? -viewDirection
-                                      : normalize(eyePosition - (worldStart + 0.5 * worldDir));
+                                      : normalize(eyePosition - (rayWorldStart + 0.5 * rayWorldDir));
 #endif
 #endif
     beginShadingRay();  // after the ray's view vector (lib/shading.glsl)
 #endif
+    rayStart = start;
+    rayDir = dir;
     int skipped = first;  // samples jumped over before `taken` (SKIP_EMPTY)
 #if RAY_SPAWN
     bool spawned = false;
@@ -610,29 +654,21 @@ void main() {
     // the second, and a range of odd length none of the last pair's second: the same image
     // and sample count as one at a time.
     for (int i = first; i < end; i += 2) {
-        float s0 = (float(i) + 0.5) * sampleStep, s1 = (float(i) + 1.5) * sampleStep;
-        vec3 p0 = start + dir * s0, p1 = start + dir * s1;
-#if SHADING
-        vec3 x0 = worldStart + worldDir * s0, x1 = worldStart + worldDir * s1;
-        SampleLight light0 = sampleLight(x0), light1 = sampleLight(x1);
-#endif
-        vec4 texel0, texel1;
-        float intensity0, intensity1;
-        vec4 c0 = classifyAt(p0, texel0, intensity0);
-        vec4 c1 = classifyAt(p1, texel1, intensity1);
-#if SHADING
-        c0.rgb = shadeAt(c0.rgb, texel0, intensity0, p0, s0, x0, light0);
-        c1.rgb = shadeAt(c1.rgb, texel1, intensity1, p1, s1, x1, light1);
-#endif
-        if (c0.a > 0.0) {
-            compositeStep(acc, firstS, c0, s0, stepVoxels);
+        RaySample a = placeSample((float(i) + 0.5) * sampleStep);
+        RaySample b = placeSample((float(i) + 1.5) * sampleStep);
+        classifySample(a);
+        classifySample(b);
+        shadeSample(a);
+        shadeSample(b);
+        if (a.c.a > 0.0) {
+            compositeStep(acc, firstS, a.c, a.s, stepVoxels);
             if (acc.a >= rayErtThreshold) {
                 taken = i + 1;
                 break;
             }
         }
-        if (i + 1 < end && c1.a > 0.0) {
-            compositeStep(acc, firstS, c1, s1, stepVoxels);
+        if (i + 1 < end && b.c.a > 0.0) {
+            compositeStep(acc, firstS, b.c, b.s, stepVoxels);
             if (acc.a >= rayErtThreshold) {
                 taken = i + 2;
                 break;
@@ -642,8 +678,7 @@ void main() {
 #else
     for (int i = first; i < end; ++i) {
         // Midpoint rule: sample i sits at the centre of its step.
-        float s = (float(i) + 0.5) * sampleStep;
-        vec3 p = start + dir * s;
+        RaySample r = placeSample((float(i) + 0.5) * sampleStep);
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
         // Code in the loop costs llvmpipe on every iteration, taken or not: this test and jump
         // cost a quarter of an unshaded sample (docs/performance.md), paid where empty
@@ -655,7 +690,7 @@ void main() {
 #endif
         {
             vec3 lo, hi;
-            if (emptyAhead(emptyRay, p, lo, hi)) {
+            if (emptyAhead(emptyRay, r.p, lo, hi)) {
                 // Every sample up to where the ray leaves the empty box is transparent: go
                 // on with the first sample beyond, on the same sample grid.
                 int last = lastSampleInBrick(boxExit(emptyRay.box, lo, hi) * perUnit, i, n);
@@ -670,37 +705,28 @@ void main() {
             }
         }
 #endif
-#if SHADING
-        // The sample's light first: it needs only the position (sampleLight).
-        vec3 x = worldStart + worldDir * s;
-        SampleLight light = sampleLight(x);
-#endif
-        vec4 texel;
-        float intensity;
-        vec4 c = classifyAt(p, texel, intensity);
+        classifySample(r);
 #if RAY_SPAWN
         // Only note the hit here: its refinement and the secondary rays come after the
         // loop, once per pixel, outside the loop's divergent control flow.
         if (!spawned) {
-            if (acrossSurface(intensity, c.a) != inside) {
+            if (acrossSurface(r.intensity, r.c.a) != inside) {
                 spawned = true;
                 front = acc;
-                across = s;
+                across = r.s;
 #if SPAWN_STOPS
                 stopped = true;
                 taken = i;
                 break;  // nothing behind the hit is seen along this ray
 #endif
             } else {
-                previous = s;
+                previous = r.s;
             }
         }
 #endif
-        if (c.a > 0.0) {
-#if SHADING
-            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, x, light);
-#endif
-            compositeStep(acc, firstS, c, s, stepVoxels);
+        if (r.c.a > 0.0) {
+            shadeSample(r);
+            compositeStep(acc, firstS, r.c, r.s, stepVoxels);
             if (acc.a >= rayErtThreshold) {
                 taken = i + 1;
                 break;
@@ -713,20 +739,11 @@ void main() {
     // The partial step at the ray's end, at its centre, unless the ray stopped before. The
     // samples that skipping left out before it are transparent, so it composites behind them.
     if (lastStep > 0.0 && !(acc.a >= rayErtThreshold)) {
-        float s = 0.5 * (float(n) / perUnit + 1.0);
-        vec3 p = start + dir * s;
-#if SHADING
-        vec3 x = worldStart + worldDir * s;
-        SampleLight light = sampleLight(x);
-#endif
-        vec4 texel;
-        float intensity;
-        vec4 c = classifyAt(p, texel, intensity);
-        if (c.a > 0.0) {
-#if SHADING
-            c.rgb = shadeAt(c.rgb, texel, intensity, p, s, x, light);
-#endif
-            compositeSample(acc, firstS, correctOpacity(c, lastStep), s);
+        RaySample r = placeSample(0.5 * (float(n) / perUnit + 1.0));
+        classifySample(r);
+        if (r.c.a > 0.0) {
+            shadeSample(r);
+            compositeSample(acc, firstS, correctOpacity(r.c, lastStep), r.s);
         }
         partial = 1;
     }
