@@ -430,8 +430,8 @@ vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, Sam
 }
 #endif
 
-// One sample's state through its steps: its place on the ray (placeSample), its value and
-// classification (classifySample), its shading (shadeSample). The pair loop takes each step
+// One sample's state through its steps: its place on the ray (sampleAt), its light
+// (lightSample), its value and classification (classifySample), its shading (shadeSample). The pair loop takes each step
 // for both of its samples before the next; the other loops and the partial step take them in
 // turn. The ray's start and direction, in texture and (SHADING) world space, are set once per
 // ray.
@@ -451,17 +451,22 @@ struct RaySample {
     vec4 c;          // classified, then shaded
 };
 
-// The sample at ray parameter s, and (SHADING) its light, which needs only its position: it
-// is computed before the fetch, whose latency it overlaps.
-RaySample placeSample(float s) {
+// The sample at ray parameter s.
+RaySample sampleAt(float s) {
     RaySample r;
     r.s = s;
     r.p = rayStart + rayDir * s;
+    return r;
+}
+
+// (SHADING) Its world position and light, which need only its position: computed before the
+// fetch, they overlap its latency. In the loop that tests for empty bricks at every sample
+// they come after the test (1.03x before it).
+void lightSample(inout RaySample r) {
 #if SHADING
-    r.x = rayWorldStart + rayWorldDir * s;
+    r.x = rayWorldStart + rayWorldDir * r.s;
     r.light = sampleLight(r.x);
 #endif
-    return r;
 }
 
 void classifySample(inout RaySample r) { r.c = classifyAt(r.p, r.texel, r.intensity); }
@@ -654,8 +659,10 @@ void main() {
     // the second, and a range of odd length none of the last pair's second: the same image
     // and sample count as one at a time.
     for (int i = first; i < end; i += 2) {
-        RaySample a = placeSample((float(i) + 0.5) * sampleStep);
-        RaySample b = placeSample((float(i) + 1.5) * sampleStep);
+        RaySample a = sampleAt((float(i) + 0.5) * sampleStep);
+        lightSample(a);
+        RaySample b = sampleAt((float(i) + 1.5) * sampleStep);
+        lightSample(b);
         classifySample(a);
         classifySample(b);
         shadeSample(a);
@@ -678,7 +685,7 @@ void main() {
 #else
     for (int i = first; i < end; ++i) {
         // Midpoint rule: sample i sits at the centre of its step.
-        RaySample r = placeSample((float(i) + 0.5) * sampleStep);
+        RaySample r = sampleAt((float(i) + 0.5) * sampleStep);
 #if defined(SKIP_EMPTY) && !SKIP_ENDS
         // Code in the loop costs llvmpipe on every iteration, taken or not: this test and jump
         // cost a quarter of an unshaded sample (docs/performance.md), paid where empty
@@ -705,6 +712,7 @@ void main() {
             }
         }
 #endif
+        lightSample(r);
         classifySample(r);
 #if RAY_SPAWN
         // Only note the hit here: its refinement and the secondary rays come after the
@@ -739,7 +747,8 @@ void main() {
     // The partial step at the ray's end, at its centre, unless the ray stopped before. The
     // samples that skipping left out before it are transparent, so it composites behind them.
     if (lastStep > 0.0 && !(acc.a >= rayErtThreshold)) {
-        RaySample r = placeSample(0.5 * (float(n) / perUnit + 1.0));
+        RaySample r = sampleAt(0.5 * (float(n) / perUnit + 1.0));
+        lightSample(r);
         classifySample(r);
         if (r.c.a > 0.0) {
             shadeSample(r);
