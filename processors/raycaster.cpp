@@ -287,7 +287,7 @@ void Raycaster::reportLoopLimit(ProcessContext& ctx, std::uint64_t pixels) const
     if (pixels > 0)
         ctx.warnings.push_back(
             "some pixels' shadow rays would have passed llvmpipe's limit of " +
-            std::to_string(kLlvmpipeLoopLimit) +
+            std::to_string(loopLimit(ctx).value_or(kLlvmpipeLoopLimit)) +
             " loop iterations per SIMD group of pixels; the samples whose rays did not fit kept the "
             "visibility of the last ray cast (statistic loopLimitPixels counts the pixels; lower "
             "shadowSamplingRate or samplingRate, or use a shadow volume)");

@@ -24,7 +24,8 @@ def cpu_model():
 
 def bench(lucent, network, size, frames, *extra, env=None):
     """`lucent bench NETWORK --json --size SIZE --frames FRAMES --warmup 1 EXTRA...`: the
-    configs (exits naming the network when one of them failed) and the renderer. `env`: the
+    configs (exits naming the network when one of them failed; prints their warnings to
+    stderr) and the renderer. `env`: the
     environment of the run (default: this process's)."""
     cmd = [lucent, "bench", network, "--json", "--size", size, "--frames", str(frames),
            "--warmup", "1", *extra]
@@ -33,6 +34,10 @@ def bench(lucent, network, size, frames, *extra, env=None):
     for c in out["configs"]:
         if "error" in c:
             sys.exit(f"{network}: {c['error']}")
+        # A warning (a ray past llvmpipe's loop limit, say) means the frames timed are not the
+        # whole image's: the table's reader must hear of it.
+        for w in c.get("warnings", []):
+            print(f"{os.path.basename(network)} {c['values']}: warning: {w}", file=sys.stderr)
     return out["configs"], out["renderer"]
 
 

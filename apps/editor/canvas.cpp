@@ -92,6 +92,9 @@ void RenderController::detach() {
 }
 
 void RenderController::attach() {
+    // A new network says its errors and warnings anew.
+    lastErrors_.clear();
+    lastWarnings_.clear();
     evaluator_ = std::make_unique<Evaluator>(doc_.network(), gl_, shaders_);
     evaluator_->setProgressCallback([this](const Processor& p, double fraction) {
         emit progress(QString::fromStdString(p.name()), fraction);
@@ -249,13 +252,17 @@ void RenderController::handleReport(const EvaluationReport& report) {
     }
     // A warning once while its processor repeats it (every frame of an orbit does), again
     // once a run of that processor came without it. A processor that did not run this frame
-    // still stands by what it said.
+    // still stands by what it said; one no longer in the network (removed, renamed) does not.
+    // A report without runs (the evaluation threw) changes nothing.
     std::vector<std::string> standing;
     for (const std::string& w : lastWarnings_) {
-        const bool rerun = std::any_of(report.runs.begin(), report.runs.end(), [&](const ProcessorRun& run) {
-            return run.ran && run.processor && w.rfind(run.processor->label() + ": ", 0) == 0;
-        });
-        if (!rerun) standing.push_back(w);
+        bool present = report.runs.empty(), rerun = false;
+        for (const ProcessorRun& run : report.runs) {
+            if (!run.processor || w.rfind(run.processor->label() + ": ", 0) != 0) continue;
+            present = true;
+            rerun = run.ran;
+        }
+        if (present && !rerun) standing.push_back(w);
     }
     for (const std::string& w : report.warnings) {
         if (std::find(lastWarnings_.begin(), lastWarnings_.end(), w) == lastWarnings_.end())

@@ -331,6 +331,7 @@ int benchCommand(Args& args) {
             for (std::size_t k = 0; k < varies.size(); ++k)
                 label += (label.empty() ? "" : ", ") + varies[k].path + "=" + r.values[k];
             if (!label.empty()) std::printf("\n[%s]\n", label.c_str());
+            std::fflush(stdout);  // next to its configuration's heading where both go to one pipe
             for (auto& e : r.warnings) std::fprintf(stderr, "lucent bench: warning: %s\n", e.c_str());
             if (!r.error.empty()) {
                 std::printf("  error: %s\n", r.error.c_str());

@@ -271,9 +271,10 @@ TEST(CliTest, ShadowRaysPastLlvmpipesLoopLimitAreReported) {
 
 // A primary ray whose samples, four loop iterations reserved for each and 1024 for the rest
 // of the shader, pass llvmpipe's loop limit may end at it: a 300^3 cube at rate 32 (diagonal
-// 520 voxels, 16 630 samples: 67 544 iterations) gets a warning, at rate 28 (14 551: 59 228)
+// 519.6 voxels, 16 630 samples: 67 544 iterations) gets a warning, at rate 28 (14 552: 59 232)
 // none. The two bracket the limit, so a reserve other than about 4 per sample fails one of
-// them. `lucent bench` reports the warning too, once, in its JSON and with its table.
+// them; rate 31.25 (16 240: 65 984) warns only with the 1024 (64 960 without). `lucent bench`
+// reports the warning too, once, in its JSON and with its table.
 TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
     auto dir = freshDir("longrays");
     const std::string base = "run " + network("procedural-cube.xml") +
@@ -286,6 +287,10 @@ TEST(CliTest, RaysLongerThanLlvmpipesLoopLimitAreReported) {
     auto shorter = runLucent(base + " --set raycaster.samplingRate=28");
     ASSERT_EQ(shorter.exitCode, 0) << shorter.out;
     EXPECT_FALSE(contains(shorter.out, "lucent run: warning")) << shorter.out;
+    auto reserved = runLucent(base + " --set raycaster.samplingRate=31.25");
+    ASSERT_EQ(reserved.exitCode, 0) << reserved.out;
+    EXPECT_TRUE(contains(reserved.out, "lucent run: warning: 'raycaster' (Raycaster): the longest rays take up "
+                                       "to 16240 samples")) << reserved.out;
     const std::string bench = "bench " + network("procedural-cube.xml") +
                               " --set source.size=300 --size 8x8 --frames 2 --warmup 1 --orbit 10";
     auto benchJson = runLucent(bench + " --json --set raycaster.samplingRate=32");

@@ -3,13 +3,16 @@
 // and processor failures landing in the log instead of killing the editor.
 #include "core/gl/glcontext.h"
 #include "core/gl/shadermanager.h"
+#include "core/networkxml.h"
 #include "core/properties.h"
 #include "core/registry.h"
 #include "processors/builtin.h"
 
 #include <memory>
 
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QTest>
@@ -291,6 +294,14 @@ private slots:
         QCOMPARE(warnings(), 2);
         const QString log = window_->findChild<QPlainTextEdit*>()->toPlainText();
         QVERIFY2(log.contains("'raycaster' (Raycaster): the longest rays"), qPrintable(log));
+        // A network opened anew says its warnings anew, though its raycaster has the same name.
+        const QString saved = QDir::temp().filePath("lucent-gui-warnings.xml");
+        saveNetwork(window_->document().network(), saved.toStdString());
+        QVERIFY(window_->openFile(saved));
+        r.renderNow();
+        QCOMPARE(r.lastReport().warnings.size(), std::size_t(1));
+        QCOMPARE(warnings(), 3);
+        QFile::remove(saved);
     }
 
 private:
