@@ -2,10 +2,12 @@
 """Times every shadow technique on the MRI with `lucent bench` and writes the table of
 docs/shadows-performance.md: each technique's frame time with the light fixed (the camera
 orbits, caches are reused) and with the light moving every frame (caches are rebuilt), beside
-the unshadowed frame.
+the unshadowed frame. --volume FILE measures on that volume in place of the MRI (issue #10
+states its goals for a 256^3 head: scripts/resample_nifti.py), and then writes
+out/shadows-performance-<volume>.md unless --out says otherwise.
 
 usage: scripts/shadow_table.py [--lucent build/bin/lucent] [--size 512x512] [--frames 5]
-                               [--out docs/shadows-performance.md]
+                               [--out docs/shadows-performance.md] [--volume FILE]
 """
 import os
 import sys
@@ -24,9 +26,10 @@ TECHNIQUES = [
 ]
 
 
-def bench(lucent, network, technique, size, frames, orbit, light_orbit):
-    """One interleaved run of the network without shadows and with `technique`."""
-    extra = ["--vary", f"raycaster.shadows=none,{technique}"]
+def bench(lucent, network, technique, size, frames, orbit, light_orbit, volume=None):
+    """One interleaved run of the network without shadows and with `technique` (on `volume`
+    where given)."""
+    extra = ["--vary", f"raycaster.shadows=none,{technique}", *benchlib.volume_set(volume)]
     if orbit:
         extra += ["--orbit", str(orbit)]
     if light_orbit:
@@ -37,13 +40,20 @@ def bench(lucent, network, technique, size, frames, orbit, light_orbit):
 def main():
     ap = benchlib.parser(__doc__, "docs/shadows-performance.md")
     ap.add_argument("--size", default="512x512")
+    benchlib.add_volume_option(ap)
+    ap.set_defaults(out=None)
     a = ap.parse_args()
+    volume = benchlib.volume_of(a, "shadow_table")
+    if a.out is None:
+        a.out = (os.path.join(ROOT, "out", f"shadows-performance-{os.path.basename(volume).split('.')[0]}.md")
+                 if volume else os.path.join(ROOT, "docs", "shadows-performance.md"))
+        os.makedirs(os.path.dirname(a.out), exist_ok=True)
 
     load = os.getloadavg()[0]
     rows, renderer = [], ""
     for label, network, technique in TECHNIQUES:
-        (fixed, renderer) = bench(a.lucent, network, technique, a.size, a.frames, 10, 0)
-        (moving, _) = bench(a.lucent, network, technique, a.size, a.frames, 0, 10)
+        (fixed, renderer) = bench(a.lucent, network, technique, a.size, a.frames, 10, 0, volume)
+        (moving, _) = bench(a.lucent, network, technique, a.size, a.frames, 0, 10, volume)
         none_f, tech_f = fixed
         none_m, tech_m = moving
         rows.append((label, none_f["frame_ms_median"], tech_f["frame_ms_median"],
@@ -65,7 +75,7 @@ def main():
         "light-dependent cache is rebuilt each frame. Ratios are to the unshadowed frames of the",
         "same run.",
         "",
-        benchlib.machine(renderer, load) + ".",
+        benchlib.machine(renderer, load, f"volume {os.path.basename(volume)}; " if volume else "") + ".",
         "",
         "| technique | unshadowed, ms | light fixed, ms (p10-p90) | ratio | light moving, ms | ratio | GPU memory, MiB |",
         "|---|---|---|---|---|---|---|",
