@@ -404,19 +404,6 @@ float unitBoxExit(vec3 o, vec3 d) {
 #define SAMPLE_PAIRS 0
 #endif
 
-// The sample at p: the value, its classification, and (GRADIENT_CARRIES_VALUE) the gradient
-// volume's texel that holds both the value and the gradient (core/gradientvolume.h).
-vec4 classifyAt(vec3 p, out vec4 texel, out float intensity) {
-#if GRADIENT_CARRIES_VALUE
-    texel = texture(gradientVolume, p);  // one fetch for the value and the gradient
-    intensity = texel.w * sampleToTF.x + sampleToTF.y;
-#else
-    texel = vec4(0.0);
-    intensity = sampleIntensity(volume, p);
-#endif
-    return classify(transferFunction, intensity);
-}
-
 #if SHADING
 // The sample's color shaded at p (ray parameter s, world position x, sampleLight(x) `light`).
 vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, SampleLight light) {
@@ -431,10 +418,10 @@ vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, Sam
 #endif
 
 // One sample's state through its steps: its place on the ray (sampleAt), its light
-// (lightSample), its value and classification (classifySample), its shading (shadeSample). The pair loop takes each step
-// for both of its samples before the next; the other loops and the partial step take them in
-// turn. The ray's start and direction, in texture and (SHADING) world space, are set once per
-// ray.
+// (lightSample), its value (fetchSample), its classification (lookupSample; both together:
+// classifySample), its shading (shadeSample). The pair loop takes each step for both of its
+// samples before the next; the other loops and the partial step take them in turn. The ray's
+// start and direction, in texture and (SHADING) world space, are set once per ray.
 vec3 rayStart = vec3(0.0), rayDir = vec3(0.0);  // initialized: Mesa warns of globals it cannot see set
 #if SHADING
 vec3 rayWorldStart = vec3(0.0), rayWorldDir = vec3(0.0);
@@ -446,7 +433,7 @@ struct RaySample {
     vec3 x;          // world position
     SampleLight light;
 #endif
-    vec4 texel;      // classifyAt's
+    vec4 texel;      // GRADIENT_CARRIES_VALUE: the gradient volume's texel, value and gradient
     float intensity;
     vec4 c;          // classified, then shaded
 };
@@ -469,7 +456,29 @@ void lightSample(inout RaySample r) {
 #endif
 }
 
-void classifySample(inout RaySample r) { r.c = classifyAt(r.p, r.texel, r.intensity); }
+// Its value in TF coordinates, and (GRADIENT_CARRIES_VALUE) the gradient volume's texel that
+// holds both the value and the gradient (core/gradientvolume.h): one fetch for both.
+void fetchSample(inout RaySample r) {
+#if GRADIENT_CARRIES_VALUE
+    r.texel = texture(gradientVolume, r.p);
+    r.intensity = r.texel.w * sampleToTF.x + sampleToTF.y;
+#else
+    r.texel = vec4(0.0);
+    r.intensity = sampleIntensity(volume, r.p);
+#endif
+}
+
+// Its color and opacity from the transfer function. On llvmpipe the RGBA32F table's lookup is
+// a call, which spills what is live around it: the pair loop fetches both samples before
+// either lookup, so that the second fetch's latency passes during the first lookup and
+// neither texel waits in a spill for its gathers (0.96-0.97x against fetch-lookup,
+// fetch-lookup; docs/performance.md).
+void lookupSample(inout RaySample r) { r.c = classify(transferFunction, r.intensity); }
+
+void classifySample(inout RaySample r) {
+    fetchSample(r);
+    lookupSample(r);
+}
 
 void shadeSample(inout RaySample r) {
 #if SHADING
@@ -649,8 +658,8 @@ void main() {
     // searches for empty bricks (lib/emptyspace.glsl) take their points the same way.
     float sampleStep = 1.0 / perUnit;
 #if SAMPLE_PAIRS
-    // Two samples an iteration: their positions and light, then both fetches and lookups,
-    // then both shadings, then the composites in order. The two are independent up to the
+    // Two samples an iteration: their positions and light, then both fetches, then both
+    // lookups, then both shadings, then the composites in order. The two are independent up to the
     // composite, and side by side they overlap each other's fetch latency: one sample's
     // iteration is longer than the core's window of instructions in flight, so consecutive
     // iterations hardly overlap (docs/performance.md; 0.97-0.98x on the MRI, three or four
@@ -663,8 +672,10 @@ void main() {
         lightSample(a);
         RaySample b = sampleAt((float(i) + 1.5) * sampleStep);
         lightSample(b);
-        classifySample(a);
-        classifySample(b);
+        fetchSample(a);
+        fetchSample(b);
+        lookupSample(a);
+        lookupSample(b);
         shadeSample(a);
         shadeSample(b);
         if (a.c.a > 0.0) {
