@@ -126,9 +126,8 @@ public:
     /// Binds the occupancy to unit 15 (the octant texture to unit 14) and sets `brickSize`, as
     /// lib/emptyspace.glsl reads them.
     void bind(Program& program) const;
-    /// Whether the texture is the octant texture, and made (define SKIP_OCTANTS).
-    bool octantsReady() const { return octants_ && texture_ != nullptr; }
-    /// Whether this cache makes the octant texture (the constructor's choice).
+    /// Whether this cache makes the octant texture (the constructor's choice; define
+    /// SKIP_OCTANTS) instead of the RG8 occupancy.
     bool octants() const { return octants_; }
     bool ready() const { return texture_ != nullptr; }
     /// interiorEmptyFraction of the current occupancy.

@@ -134,9 +134,6 @@ void takeSample(vec2 s) {
     fitSample(s);
 }
 
-// The classified opacity at texture position p: every sample of a ray, the partial step's too.
-float opacityAt(vec3 p) { return classify(transferFunction, sampleIntensity(volume, p)).a; }
-
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
@@ -190,7 +187,7 @@ void main() {
         first = max(skipEmptyFront(o + d * s0, d * (s1 - s0), n, (s1 - s0) / h) - 1, 0);
 #endif
         for (int i = first; i < n; ++i) {
-            float a = opacityAt(o + d * (s0 + (float(i) + 0.5) * h));
+            float a = opacityAt(volume, transferFunction, o + d * (s0 + (float(i) + 0.5) * h));
 #ifdef DSM_FIXED_STEP
             if (a > 0.0) T *= powerOfTwoRoot(max(1.0 - a, 0.0), DSM_FIXED_STEP);
 #else
@@ -202,7 +199,7 @@ void main() {
         countSamples(uint(max(n - first, 0)));
 #ifdef DSM_FIXED_STEP
         if (lastDt > 0.0) {  // the partial step, at its centre
-            float a = opacityAt(o + d * (0.5 * (s0 + float(n) * h + s1)));
+            float a = opacityAt(volume, transferFunction, o + d * (0.5 * (s0 + float(n) * h + s1)));
             if (a > 0.0) T *= pow(max(1.0 - a, 0.0), lastDt);
             s = vec2(s1, T);
             takeSample(s);

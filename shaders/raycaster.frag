@@ -115,7 +115,7 @@ layout(binding = 4) uniform sampler3D gradientVolume;
 uniform float tfTexelSize;  // 1 / lookup-table resolution
 #else
 #if GRADIENT_FROM_ALPHA
-#define GRADIENT_FIELD(t) classify(transferFunction, sampleIntensity(volume, t)).a
+#define GRADIENT_FIELD(t) opacityAt(volume, transferFunction, t)
 #endif
 #include "lib/gradients.glsl"
 #endif
@@ -404,19 +404,6 @@ float unitBoxExit(vec3 o, vec3 d) {
 #define SAMPLE_PAIRS 0
 #endif
 
-#if SHADING
-// The sample's color shaded at p (ray parameter s, world position x, sampleLight(x) `light`).
-vec3 shadeAt(vec3 rgb, vec4 texel, float intensity, vec3 p, float s, vec3 x, SampleLight light) {
-    float len;
-#if GRADIENT_CARRIES_VALUE
-    vec3 along = precomputedGradient(texel, intensity, len);  // the texel already fetched
-#else
-    vec3 along = gradientAlong(p, intensity, len);
-#endif
-    return shade(rgb, p, s, x, light, along, len);
-}
-#endif
-
 // One sample's state through its steps: its place on the ray (sampleAt), its light
 // (lightSample), its value (fetchSample), its classification (lookupSample; both together:
 // classifySample), its shading (shadeSample). The pair loop takes each step for both of its
@@ -480,9 +467,16 @@ void classifySample(inout RaySample r) {
     lookupSample(r);
 }
 
+// Its color shaded by its gradient and light.
 void shadeSample(inout RaySample r) {
 #if SHADING
-    r.c.rgb = shadeAt(r.c.rgb, r.texel, r.intensity, r.p, r.s, r.x, r.light);
+    float len;
+#if GRADIENT_CARRIES_VALUE
+    vec3 along = precomputedGradient(r.texel, r.intensity, len);  // the texel already fetched
+#else
+    vec3 along = gradientAlong(r.p, r.intensity, len);
+#endif
+    r.c.rgb = shade(r.c.rgb, r.p, r.s, r.x, r.light, along, len);
 #endif
 }
 

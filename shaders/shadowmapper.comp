@@ -27,8 +27,6 @@ uniform float noOccluder;
 const int MAX_SAMPLES = 1 << 16;
 const int REFINE_STEPS = 8;  // bisection: the crossing to 1/256 of a step
 
-float alphaAt(vec3 p) { return classify(transferFunction, sampleIntensity(volume, p)).a; }
-
 void main() {
     beginHoisting(gl_NumWorkGroups.x > 0u);  // lib/hoisting.glsl
     beginSampling();
@@ -69,7 +67,7 @@ void main() {
                 continue;
             }
 #endif
-            if (alphaAt(o + s * d) >= alphaThreshold) {
+            if (opacityAt(volume, transferFunction, o + s * d) >= alphaThreshold) {
                 above = s;
                 break;
             }
@@ -81,7 +79,7 @@ void main() {
             float lo = below, hi = above;
             for (int k = 0; k < REFINE_STEPS; ++k) {
                 float mid = 0.5 * (lo + hi);
-                if (alphaAt(o + mid * d) >= alphaThreshold) hi = mid;
+                if (opacityAt(volume, transferFunction, o + mid * d) >= alphaThreshold) hi = mid;
                 else lo = mid;
             }
             depth = hi;

@@ -17,3 +17,9 @@ float sampleIntensity(sampler3D volume, vec3 p) {
 vec4 classify(sampler1D transferFunction, float intensity) {
     return texture(transferFunction, clamp(intensity, 0.0, 1.0));
 }
+
+// The classified opacity at texture position p: what the light's passes and the shadow rays
+// sample, and the field GRADIENT_FROM_ALPHA differentiates.
+float opacityAt(sampler3D volume, sampler1D transferFunction, vec3 p) {
+    return classify(transferFunction, sampleIntensity(volume, p)).a;
+}

@@ -147,7 +147,7 @@ float shadowRayVisibilityCast(vec3 p, bool opaque) {
             continue;
         }
 #endif
-        float a = classify(transferFunction, sampleIntensity(volume, q)).a;
+        float a = opacityAt(volume, transferFunction, q);
         if (opaque) {
             if (a >= shadowRayThreshold) return 0.0;
         } else if (a > 0.0) {
@@ -158,7 +158,7 @@ float shadowRayVisibilityCast(vec3 p, bool opaque) {
 #ifdef SHADOW_FIXED_STEP
     // The partial step, at its centre, unless the light is already dimmed out.
     if (lastDt > 0.0 && !(T < SHADOW_MIN_TRANSMITTANCE)) {
-        float a = classify(transferFunction, sampleIntensity(volume, o + u * (float(n) * dt + 0.5 * lastDt))).a;
+        float a = opacityAt(volume, transferFunction, o + u * (float(n) * dt + 0.5 * lastDt));
         if (opaque) {
             if (a >= shadowRayThreshold) return 0.0;
         } else if (a > 0.0) {

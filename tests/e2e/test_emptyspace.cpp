@@ -534,7 +534,7 @@ TEST(EmptySpaceSkipping, OctantBoxesAreEmpty) {
     tf.setKeys({{0.0f, {1, 1, 1, 0}}, {0.5f, {1, 1, 1, 0}}, {0.6f, {1, 1, 1, 1}}, {1.0f, {1, 1, 1, 1}}});
     OccupancyCache cache(kDefaultBrickSize, true);
     cache.update(volume, tf);
-    ASSERT_TRUE(cache.octantsReady());
+    ASSERT_TRUE(cache.octants() && cache.ready());
     const BrickRanges bricks = computeBrickRanges(*volume, 4), subs = computeBrickRanges(*volume, 2);
     const std::vector<std::uint8_t> occupied = brickOccupancy(bricks, tf), subOccupied = brickOccupancy(subs, tf);
     const auto occupiedAt = [](const BrickRanges& r, const std::vector<std::uint8_t>& o, glm::ivec3 c) {
